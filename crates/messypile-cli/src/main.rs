@@ -1,0 +1,202 @@
+//! `messypile`: lay out, deal and draw piles from the command line.
+//!
+//! Exit status: 0 on success, 2 for bad input (one line on stderr naming the
+//! item and field), 1 for I/O failures. Nothing is written to stdout unless
+//! the whole output is ready.
+
+mod svg;
+
+use clap::{Parser, Subcommand};
+use messypile::json::{read_scene, write_layout, write_scene};
+use messypile::{layout_pile, Config, Family, Mode, Pile};
+use std::io::{Read, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+#[derive(Parser)]
+#[command(
+    name = "messypile",
+    version,
+    about = "Physically believable rest poses for piles of cards, tiles, tokens and dice."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Read a scene (JSON; stdin when FILE is absent or `-`) and write its layout to stdout.
+    Layout {
+        /// Solver: `seed` (the TabletopKit sample). Overrides the scene's `mode`.
+        #[arg(long)]
+        mode: Option<String>,
+        /// Scene file, or `-` for stdin.
+        file: Option<PathBuf>,
+    },
+    /// Lay out a built-in 52-card deal, print a summary and draw it to an SVG file.
+    Demo {
+        /// Solver.
+        #[arg(long, default_value = "seed")]
+        mode: String,
+        /// Cards to deal.
+        #[arg(long, default_value_t = 52)]
+        count: usize,
+        /// Random seed of the deal.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Where to write the picture.
+        #[arg(long, default_value = "messypile-demo.svg")]
+        out: PathBuf,
+    },
+    /// Write a scene of a family (deal, scatter, stack, fan, thick, mixed) to stdout.
+    Deal {
+        /// Scene family.
+        #[arg(long, default_value = "deal")]
+        family: String,
+        /// Number of items.
+        #[arg(long, default_value_t = 52)]
+        count: usize,
+        /// Random seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+    },
+    /// Draw a layout (JSON; stdin when FILE is absent or `-`) as SVG to stdout.
+    Render {
+        /// Layout file, or `-` for stdin.
+        file: Option<PathBuf>,
+    },
+}
+
+/// A failure: bad input (exit 2) or I/O (exit 1), with its one-line message.
+enum Failure {
+    Input(String),
+    Io(String),
+}
+
+impl From<messypile::Error> for Failure {
+    fn from(e: messypile::Error) -> Self {
+        Self::Input(e.to_string())
+    }
+}
+
+fn read_input(file: Option<&PathBuf>) -> Result<String, Failure> {
+    let mut text = String::new();
+    match file {
+        None => std::io::stdin()
+            .read_to_string(&mut text)
+            .map(|_| ())
+            .map_err(|e| Failure::Io(format!("reading stdin: {e}")))?,
+        Some(p) if p.as_os_str() == "-" => std::io::stdin()
+            .read_to_string(&mut text)
+            .map(|_| ())
+            .map_err(|e| Failure::Io(format!("reading stdin: {e}")))?,
+        Some(p) => {
+            let bytes = std::fs::read(p).map_err(|e| Failure::Io(format!("reading {}: {e}", p.display())))?;
+            text = String::from_utf8(bytes)
+                .map_err(|e| Failure::Input(format!("{}: not UTF-8 text ({e})", p.display())))?;
+        }
+    }
+    Ok(text)
+}
+
+fn parse_mode(name: &str) -> Result<Mode, Failure> {
+    Mode::from_name(name).ok_or_else(|| {
+        Failure::Input(format!(
+            "option --mode: unknown mode {name:?} (known: {})",
+            Mode::ALL.map(Mode::name).join(", ")
+        ))
+    })
+}
+
+fn parse_family(name: &str) -> Result<Family, Failure> {
+    Family::from_name(name).ok_or_else(|| {
+        Failure::Input(format!(
+            "option --family: unknown family {name:?} (known: {})",
+            Family::ALL.map(Family::name).join(", ")
+        ))
+    })
+}
+
+fn run(cli: Cli) -> Result<String, Failure> {
+    match cli.command {
+        Command::Layout { mode, file } => {
+            let text = read_input(file.as_ref())?;
+            let scene = read_scene(&text)?;
+            let mode = match mode {
+                Some(m) => parse_mode(&m)?,
+                None => scene.mode.unwrap_or_default(),
+            };
+            let out = layout_pile(&scene.pile, &Config::with_mode(mode));
+            Ok(write_layout(&scene.pile, &out))
+        }
+        Command::Deal { family, count, seed } => {
+            let family = parse_family(&family)?;
+            if count > messypile::tolerance::MAX_ITEMS {
+                return Err(Failure::Input(format!(
+                    "option --count: {count} is more than the limit of {}",
+                    messypile::tolerance::MAX_ITEMS
+                )));
+            }
+            Ok(write_scene(&family.generate(count, seed)))
+        }
+        Command::Demo { mode, count, seed, out } => {
+            let mode = parse_mode(&mode)?;
+            let pile = Pile::new(Family::Deal.generate(count, seed))?;
+            let start = Instant::now();
+            let result = layout_pile(&pile, &Config::with_mode(mode));
+            let elapsed = start.elapsed();
+            let poses: Vec<_> = result.poses().collect();
+            let height = pile
+                .items()
+                .iter()
+                .zip(&poses)
+                .flat_map(|(i, p)| i.bbox.corners().map(|c| p.transform_point(c).y))
+                .fold(0.0f64, f64::max);
+            let max_tilt = poses.iter().map(|p| p.tilt().to_degrees()).fold(0.0f64, f64::max);
+            let title = format!("messypile demo: {count} cards dealt (seed {seed}), mode {mode}");
+            let picture = svg::render(&[svg::Picture { title, items: pile.items(), poses: &poses, highlight: &[] }]);
+            std::fs::write(&out, picture).map_err(|e| Failure::Io(format!("writing {}: {e}", out.display())))?;
+            Ok(format!(
+                "items: {count}\nmode: {mode}\npile height: {:.3} mm\nmax tilt: {:.2} deg\nlayout time: {:.3} ms\npicture: {}\n",
+                height * 1000.0,
+                max_tilt,
+                elapsed.as_secs_f64() * 1000.0,
+                out.display()
+            ))
+        }
+        Command::Render { file } => {
+            let text = read_input(file.as_ref())?;
+            let l = messypile::json::read_layout(&text)?;
+            let title = format!("{} items{}", l.pile.len(), l.mode.map(|m| format!(", mode {m}")).unwrap_or_default());
+            Ok(svg::render(&[svg::Picture { title, items: l.pile.items(), poses: &l.poses, highlight: &[] }]))
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(out) => {
+            let mut stdout = std::io::stdout().lock();
+            match stdout.write_all(out.as_bytes()).and_then(|()| stdout.flush()) {
+                Ok(()) => ExitCode::SUCCESS,
+                // A closed pipe (`messypile layout | head`) is not worth a message.
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("messypile: error: writing stdout: {e}");
+                    ExitCode::from(1)
+                }
+            }
+        }
+        Err(Failure::Input(msg)) => {
+            eprintln!("messypile: error: {msg}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Io(msg)) => {
+            eprintln!("messypile: error: {msg}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,214 @@
+//! The pile: items in placement order → one 3D rest pose each.
+//!
+//! Mode [`Mode::Seed`] is the TabletopKit sample's `MessyPile.layoutChildren`
+//! (DESIGN §2): centres of mass from the 2D poses ([`crate::mass`]), then for
+//! each item in order, the bounded convex hull of the table and the earlier
+//! items' top faces ([`crate::support`]), its support plane under the
+//! effective centre, and the pose that sits the item's bottom face on that
+//! plane.
+
+use crate::error::Error;
+use crate::geom::{Plane, Pose2, Pose3, Quat, Vec2, Vec3};
+use crate::item::{Item, Pile};
+use crate::mass::{footprint_polygon, seed_centers_of_mass, SeedMassParams};
+use crate::polygon::ConvexPolygon;
+use crate::support::{BoundedConvexHull, Support, SupportSearch};
+
+/// Which solver lays the pile out.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Mode {
+    /// The TabletopKit sample, faithfully, limitations included (DESIGN §2).
+    #[default]
+    Seed,
+}
+
+impl Mode {
+    /// Every mode, in a stable order.
+    pub const ALL: [Self; 1] = [Self::Seed];
+
+    /// The mode's name in the JSON format and on the command line.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Seed => "seed",
+        }
+    }
+
+    /// The mode named `name`, if any.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+}
+
+impl core::fmt::Display for Mode {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Everything that tunes a layout, with documented defaults.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Config {
+    /// The solver. Default [`Mode::Seed`].
+    pub mode: Mode,
+    /// The seed centre-of-mass solver's parameters (inset 0.1, partial
+    /// support weight 0.3).
+    pub seed_mass: SeedMassParams,
+}
+
+impl Config {
+    /// The defaults with another mode.
+    #[must_use]
+    pub fn with_mode(mode: Mode) -> Self {
+        Self { mode, ..Self::default() }
+    }
+}
+
+/// How one item came to rest.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ItemResult {
+    /// Its 3D pose.
+    pub pose: Pose3,
+    /// The effective centre of mass the support was found under (world
+    /// table point).
+    pub center_of_mass: Vec2,
+    /// What it rests on, and how the search went.
+    pub search: SupportSearch,
+}
+
+/// A laid-out pile.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Layout {
+    /// The mode that produced it.
+    pub mode: Mode,
+    /// Per item, in placement order.
+    pub items: Vec<ItemResult>,
+}
+
+impl Layout {
+    /// The poses, in placement order.
+    pub fn poses(&self) -> impl Iterator<Item = Pose3> + '_ {
+        self.items.iter().map(|r| r.pose)
+    }
+}
+
+/// The pose that puts an item flat on the table at its 2D pose.
+#[must_use]
+pub fn pose_on_table(item: &Item) -> Pose3 {
+    pose_on_plane(item.pose, item.bbox.min.y, Plane::TABLE)
+}
+
+/// The seed's `makePoseOnPlane`: the local origin at the plane's height at
+/// `(x, z)`, offset along the plane normal by `-min_y` so the bottom face
+/// lies on the plane; rotated by the yaw, then by the tilt that turns +Y
+/// onto the normal (about the horizontal axis perpendicular to the normal's
+/// XZ part).
+#[must_use]
+pub fn pose_on_plane(pose: Pose2, min_y: f64, plane: Plane) -> Pose3 {
+    let yaw = Quat::from_yaw(pose.yaw);
+    let n = plane.normal;
+    let foot = pose.position().with_y(plane.height_at(pose.position()));
+    let tilt = if n == Vec3::Y { Quat::IDENTITY } else { Quat::from_up_to(n).unwrap_or(Quat::IDENTITY) };
+    Pose3::new(foot + n * (-min_y), tilt.mul_quat(yaw))
+}
+
+/// The top face of a laid-out item: its table projection (a parallelogram,
+/// counter-clockwise in `(x, z)` while the item is tilted less than 90°) and
+/// its plane. `None` when the projection degenerates (tilted past vertical).
+#[must_use]
+pub fn top_face(item: &Item, pose: Pose3) -> Option<(ConvexPolygon, Plane)> {
+    let b = item.bbox;
+    let local = [
+        Vec3::new(b.min.x, b.max.y, b.min.z),
+        Vec3::new(b.max.x, b.max.y, b.min.z),
+        Vec3::new(b.max.x, b.max.y, b.max.z),
+        Vec3::new(b.min.x, b.max.y, b.max.z),
+    ];
+    let world = local.map(|p| pose.transform_point(p));
+    let up = pose.up();
+    if !(up.y > 0.0) {
+        return None;
+    }
+    let poly = ConvexPolygon::new(&world.map(Vec3::xz)).ok()?;
+    Some((poly, Plane::from_point_normal(world[0], up)))
+}
+
+/// Lays out a validated pile.
+#[must_use]
+pub fn layout_pile(pile: &Pile, config: &Config) -> Layout {
+    match config.mode {
+        Mode::Seed => layout_seed(pile.items(), config),
+    }
+}
+
+/// Validates `items` ([`Pile::new`]) and lays them out.
+///
+/// # Errors
+/// The validation error, naming the item and field.
+pub fn layout(items: Vec<Item>, config: &Config) -> Result<Layout, Error> {
+    let pile = Pile::new(items)?;
+    Ok(layout_pile(&pile, config))
+}
+
+/// The seed's bounded convex hull for item `index`: its flat footprint and
+/// the top faces of `items[..index]` under `poses[..index]`, clipped and
+/// lifted. `None` when no earlier item's top face overlaps the footprint
+/// (the item then lies flat on the table), for item 0, or when `index` is
+/// out of range. Exposed so tests, checks and debug overlays can look at
+/// exactly the candidate points the seed used.
+#[must_use]
+pub fn seed_support_hull(items: &[Item], poses: &[Pose3], index: usize) -> Option<BoundedConvexHull> {
+    if index == 0 || index >= items.len() || poses.len() < index {
+        return None;
+    }
+    let tops: Vec<_> = items[..index].iter().zip(poses).map(|(i, &p)| top_face(i, p)).collect();
+    let mut hull = None;
+    fill_seed_hull(&mut hull, &items[index], &tops).then_some(())?;
+    hull
+}
+
+/// Fills `hull` (reusing its allocation) for `item` over the earlier items'
+/// top faces; returns whether any face overlapped.
+fn fill_seed_hull(hull: &mut Option<BoundedConvexHull>, item: &Item, tops: &[Option<(ConvexPolygon, Plane)>]) -> bool {
+    let Some(boundary) = footprint_polygon(item) else {
+        return false;
+    };
+    let h = match hull {
+        Some(h) => {
+            h.reset(boundary);
+            h
+        }
+        None => hull.insert(BoundedConvexHull::new(boundary)),
+    };
+    let mut added = 0usize;
+    for (poly, plane) in tops.iter().flatten() {
+        if h.add_planar_polygon(poly, *plane) {
+            added += 1;
+        }
+    }
+    added > 0
+}
+
+fn layout_seed(items: &[Item], config: &Config) -> Layout {
+    let centers = seed_centers_of_mass(items, config.seed_mass);
+    let mut results: Vec<ItemResult> = Vec::with_capacity(items.len());
+    let mut tops: Vec<Option<(ConvexPolygon, Plane)>> = Vec::with_capacity(items.len());
+    let mut hull: Option<BoundedConvexHull> = None;
+    for (index, item) in items.iter().enumerate() {
+        let c = centers[index];
+        // Item 0, and items no earlier top face overlaps, lie flat.
+        let result = if index > 0 && fill_seed_hull(&mut hull, item, &tops) {
+            let search = hull.as_ref().map_or(TABLE_SEARCH, |h| h.find_support_plane(c));
+            let pose = pose_on_plane(item.pose, item.bbox.min.y, search.support.plane());
+            ItemResult { pose, center_of_mass: c, search }
+        } else {
+            ItemResult { pose: pose_on_table(item), center_of_mass: c, search: TABLE_SEARCH }
+        };
+        tops.push(top_face(item, result.pose));
+        results.push(result);
+    }
+    Layout { mode: Mode::Seed, items: results }
+}
+
+const TABLE_SEARCH: SupportSearch = SupportSearch { support: Support::Table, steps: 0, passes: 0, converged: true };

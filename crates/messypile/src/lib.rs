@@ -1,0 +1,61 @@
+//! # messypile
+//!
+//! Physically believable rest poses for piles of playing cards, tiles,
+//! tokens and dice, computed directly: no physics engine, no settling steps,
+//! no jitter, the same bits on every platform.
+//!
+//! A player drops thin equipment onto a pile at a 2D table pose
+//! `(x, z, yaw)`. [`layout()`] turns the pile's items, in placement order,
+//! into 3D poses: every item rests on the table or on earlier items.
+//!
+//! ```
+//! use messypile::{layout, Config, Item, Mode, Pose2, poker_card_box};
+//!
+//! let items = vec![
+//!     Item::new("AS", Pose2::new(0.0, 0.0, 0.0), poker_card_box()),
+//!     Item::new("KH", Pose2::new(0.04, 0.0, 0.3), poker_card_box()),
+//! ];
+//! let out = layout(items, &Config::with_mode(Mode::Seed)).unwrap();
+//! let top = out.items[1].pose;
+//! assert!(top.position.y > 0.0003); // resting on the first card, tilted
+//! ```
+//!
+//! Conventions (metres, Y up, table `y = 0`, yaw counter-clockwise seen from
+//! above, quaternions `[x, y, z, w]`) are stated in [`geom`].
+//!
+//! ## Index
+//!
+//! | module | concept |
+//! |---|---|
+//! | [`geom`] | `Vec2`, `Vec3`, `Quat`, `Plane`, `Pose2`, `Rot2`, `Pose3`, `Box3` |
+//! | [`predicates`] | exact `orient2d` and its symbolically perturbed form |
+//! | [`polygon`] | convex polygons, half-planes, clipping |
+//! | [`support`] | the seed's bounded convex hull and support-plane descent |
+//! | [`mass`] | the seed's effective centres of mass |
+//! | [`layout`](mod@layout) | the pile: items → 3D poses, per [`Mode`] |
+//! | [`item`] | `Item` and the validated `Pile` |
+//! | [`scene`] | seeded scene families (deal, scatter, stack, fan, thick, mixed) |
+//! | [`error`] | the one error type, naming item and field |
+//! | [`tolerance`] | every tolerance and limit, with its unit |
+//! | `json` (feature `json`) | the JSON interchange format |
+
+pub mod error;
+pub mod geom;
+pub mod item;
+#[cfg(feature = "json")]
+pub mod json;
+pub mod layout;
+pub mod mass;
+pub mod polygon;
+pub mod predicates;
+pub mod scene;
+pub mod support;
+pub mod tolerance;
+
+pub use error::{Axis, Error, ItemRef};
+pub use geom::{Box3, Plane, Pose2, Pose3, Quat, Rot2, Vec2, Vec3};
+pub use item::{poker_card_box, Item, Pile};
+pub use layout::{layout, layout_pile, Config, ItemResult, Layout, Mode};
+pub use mass::SeedMassParams;
+pub use scene::Family;
+pub use support::{Support, SupportSearch};
