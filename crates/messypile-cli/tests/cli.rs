@@ -1,0 +1,157 @@
+//! End to end through the `messypile` command.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_messypile"))
+}
+
+fn data(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name)
+}
+
+fn run_stdin(args: &[&str], stdin: &str) -> Output {
+    let mut child =
+        bin().args(args).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn layout_matches_checked_in_expected_files() {
+    for (scene, expected) in
+        [("lean.scene.json", "lean.seed.layout.json"), ("deal12.scene.json", "deal12.seed.layout.json")]
+    {
+        let out = bin().args(["layout", "--mode", "seed"]).arg(data(scene)).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let want = std::fs::read_to_string(data(expected)).unwrap();
+        assert_eq!(String::from_utf8(out.stdout).unwrap(), want, "{scene}");
+    }
+}
+
+#[test]
+fn layout_reads_stdin_when_file_is_absent_or_dash() {
+    let scene = std::fs::read_to_string(data("lean.scene.json")).unwrap();
+    let want = std::fs::read_to_string(data("lean.seed.layout.json")).unwrap();
+    for args in [&["layout"][..], &["layout", "-"][..]] {
+        let out = run_stdin(args, &scene);
+        assert!(out.status.success());
+        assert_eq!(String::from_utf8(out.stdout).unwrap(), want);
+    }
+}
+
+#[test]
+fn deal_then_layout_is_a_pipeline_and_deterministic() {
+    let deal = bin().args(["deal", "--family", "thick", "--count", "30", "--seed", "9"]).output().unwrap();
+    assert!(deal.status.success());
+    let scene = String::from_utf8(deal.stdout).unwrap();
+    let a = run_stdin(&["layout"], &scene);
+    let b = run_stdin(&["layout"], &scene);
+    assert!(a.status.success());
+    assert_eq!(a.stdout, b.stdout);
+    // A layout can be laid out again: the pose fields are accepted.
+    let again = run_stdin(&["layout"], &String::from_utf8(a.stdout.clone()).unwrap());
+    assert_eq!(again.stdout, a.stdout);
+}
+
+#[test]
+fn demo_writes_a_picture_and_a_summary() {
+    let dir = std::env::temp_dir().join(format!("messypile-demo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("demo.svg");
+    let out = bin().args(["demo", "--out"]).arg(&svg).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("items: 52"), "{text}");
+    let height: f64 = text
+        .lines()
+        .find_map(|l| l.strip_prefix("pile height: "))
+        .and_then(|v| v.trim_end_matches(" mm").parse().ok())
+        .unwrap();
+    // 52 cards of 0.3 mm piled around one spot: a few mm to 52 × 0.3 mm.
+    assert!(height > 3.0 && height < 20.0, "{height}");
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    assert!(picture.starts_with("<svg"));
+    // Two views of 52 cards: at least 104 outlines.
+    assert!(picture.matches("<polygon").count() >= 104);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Bad input: exit 2, one line on stderr that names the item and field,
+/// nothing on stdout.
+#[test]
+fn bad_inputs_exit_2_naming_the_field() {
+    let card = r#""size":[0.063,0.0003,0.088]"#;
+    let cases: Vec<(String, &str)> = vec![
+        (
+            format!(r#"{{"items":[{{"id":"a","x":"1","z":0,{card}}}]}}"#),
+            r#"item 0 (id "a"): field "x" should be a number, found a string"#,
+        ),
+        (format!(r#"{{"items":[{{"id":"a","x":0,{card}}}]}}"#), r#"item 0 (id "a"): field "z" is missing"#),
+        (
+            format!(r#"{{"items":[{{"id":"a","x":0,"z":0,"yaww":1,{card}}}]}}"#),
+            r#"item 0 (id "a"): field "yaww" is not a field"#,
+        ),
+        (
+            r#"{"items":[{"id":"a","x":0,"z":0,"min":[0,0.1,0],"max":[1,0,1]}]}"#.to_string(),
+            r#"item 0 (id "a"): field "min[1]" is 0.1, greater than "max[1]""#,
+        ),
+        (
+            r#"{"items":[{"id":"a","x":0,"z":0,"size":[0.06,0,0.09]}]}"#.to_string(),
+            r#"item 0 (id "a"): fields "min[1]" and "max[1]" are equal"#,
+        ),
+        (
+            format!(r#"{{"items":[{{"id":"a","x":0,"z":0,{card}}},{{"id":"a","x":0,"z":0,{card}}}]}}"#),
+            r#"item 1 (id "a"): field "id" repeats the id of item 0"#,
+        ),
+        (
+            format!(r#"{{"items":[{{"id":"a","x":0,"z":0,"mass":-1,{card}}}]}}"#),
+            r#"item 0 (id "a"): field "mass" is -1"#,
+        ),
+        (format!(r#"{{"items":[{{"id":"a","x":1e8,"z":0,{card}}}]}}"#), r#"item 0 (id "a"): field "x" is 100000000"#),
+        (format!(r#"{{"items":[{{"x":0,"z":0,{card}}}]}}"#), r#"item 0: field "id" is missing"#),
+        (r#"{"items":[{"id":"a","x":0,"z":0}]}"#.to_string(), r#"item 0 (id "a"): field "size" is missing"#),
+        (
+            r#"{"items":[{"id":"a","x":0,"z":0,"size":[1,2]}]}"#.to_string(),
+            r#"item 0 (id "a"): field "size": has 2 numbers, needs 3"#,
+        ),
+        (r#"{"items":[1]}"#.to_string(), r#"item 0: field "items[0]" should be an object, found a number"#),
+        (r#"{"items":{}}"#.to_string(), r#"field "items" should be an array"#),
+        (r#"{"itemz":[]}"#.to_string(), r#"field "itemz" is not a field"#),
+        (r#"[]"#.to_string(), r#"should be an object, found an array"#),
+        (r#"{"items":[}"#.to_string(), "invalid JSON at line 1, column 11"),
+        (r#"{"mode":"fancy","items":[]}"#.to_string(), r#"field "mode": unknown mode "fancy""#),
+        (format!("{}{}", "[".repeat(40), "]".repeat(40)), "nests deeper than 16 levels"),
+    ];
+    for (input, want) in cases {
+        let out = run_stdin(&["layout"], &input);
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(out.status.code(), Some(2), "{input}: {err}");
+        assert!(out.stdout.is_empty(), "{input}: partial stdout");
+        assert_eq!(err.lines().count(), 1, "{input}: {err}");
+        assert!(err.contains(want), "{input}\n  got:  {err}  want: {want}");
+    }
+}
+
+#[test]
+fn bad_options_exit_2() {
+    let out = bin().args(["deal", "--family", "pyramid"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("option --family: unknown family \"pyramid\""));
+    let out = bin().args(["layout", "--mode", "nope"]).arg(data("lean.scene.json")).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn missing_file_is_an_io_failure_exit_1() {
+    let out = bin().args(["layout", "/nonexistent/scene.json"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("reading /nonexistent/scene.json"), "{err}");
+    assert!(out.stdout.is_empty());
+}

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Every test of the project: formatting, lints (warnings denied), all Rust
+# tests (unit, integration, property, end-to-end through the command).
+# Idempotent; installs what it needs (rustfmt, clippy) when missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+cargo fmt --version >/dev/null 2>&1 || rustup component add rustfmt
+cargo clippy --version >/dev/null 2>&1 || rustup component add clippy
+
+echo "== cargo fmt --check"
+cargo fmt --all -- --check
+echo "== cargo clippy (warnings denied)"
+cargo clippy --workspace --all-targets --all-features --locked -- -D warnings
+echo "== cargo test"
+cargo test --workspace --all-features --locked
