@@ -4,6 +4,7 @@
 //! item and field), 1 for I/O failures. Nothing is written to stdout unless
 //! the whole output is ready.
 
+mod report;
 mod svg;
 
 use clap::{Parser, Subcommand};
@@ -59,6 +60,35 @@ enum Command {
         #[arg(long, default_value_t = 52)]
         count: usize,
         /// Random seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+    },
+    /// Measure a layout (JSON; stdin when FILE is absent or `-`): penetration, drop, floating, equilibrium, tilt.
+    Check {
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Friction coefficient of the equilibrium test.
+        #[arg(long, default_value_t = messypile::equilibrium::DEFAULT_FRICTION)]
+        friction: f64,
+        /// Layout file, or `-` for stdin.
+        file: Option<PathBuf>,
+    },
+    /// Lay out every family × count × mode and print the measures as a Markdown table.
+    Report {
+        /// Piles per family, count and mode.
+        #[arg(long, default_value_t = 4)]
+        piles: u64,
+        /// Item counts, comma-separated.
+        #[arg(long, default_value = "2,10,52,200", value_delimiter = ',')]
+        counts: Vec<usize>,
+        /// Modes, comma-separated (default: all).
+        #[arg(long, value_delimiter = ',')]
+        modes: Vec<String>,
+        /// Families, comma-separated (default: all).
+        #[arg(long, value_delimiter = ',')]
+        families: Vec<String>,
+        /// Base random seed.
         #[arg(long, default_value_t = 1)]
         seed: u64,
     },
@@ -165,6 +195,32 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 elapsed.as_secs_f64() * 1000.0,
                 out.display()
             ))
+        }
+        Command::Check { json, friction, file } => {
+            if !(friction.is_finite() && friction >= 0.0) {
+                return Err(Failure::Input(format!("option --friction: {friction} is not a finite number >= 0")));
+            }
+            let text = read_input(file.as_ref())?;
+            let l = messypile::json::read_layout(&text)?;
+            let params = messypile::equilibrium::EquilibriumParams { friction, ..Default::default() };
+            let m = report::measure_pile(l.pile.items(), &l.poses, params);
+            Ok(if json { report::check_json(l.pile.items(), &m) } else { report::check_text(l.pile.items(), &m) })
+        }
+        Command::Report { piles, counts, modes, families, seed } => {
+            let modes = if modes.is_empty() {
+                Mode::ALL.to_vec()
+            } else {
+                modes.iter().map(|m| parse_mode(m)).collect::<Result<_, _>>()?
+            };
+            let families = if families.is_empty() {
+                Family::ALL.to_vec()
+            } else {
+                families.iter().map(|f| parse_family(f)).collect::<Result<_, _>>()?
+            };
+            if let Some(&c) = counts.iter().find(|&&c| c > 10_000) {
+                return Err(Failure::Input(format!("option --counts: {c} is more than the report's limit of 10000")));
+            }
+            Ok(report::run_report(&report::ReportPlan { families, counts, modes, piles, seed }))
         }
         Command::Render { file } => {
             let text = read_input(file.as_ref())?;

@@ -155,3 +155,61 @@ fn missing_file_is_an_io_failure_exit_1() {
     assert!(err.contains("reading /nonexistent/scene.json"), "{err}");
     assert!(out.stdout.is_empty());
 }
+
+#[test]
+fn deal_layout_check_is_a_pipeline() {
+    let deal = bin().args(["deal", "--family", "stack", "--count", "20", "--seed", "2"]).output().unwrap();
+    let layout = run_stdin(&["layout"], &String::from_utf8(deal.stdout).unwrap());
+    assert!(layout.status.success());
+    let check = run_stdin(&["check", "--json"], &String::from_utf8(layout.stdout).unwrap());
+    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&check.stdout).unwrap();
+    for key in [
+        "max_penetration_m",
+        "below_table_m",
+        "max_drop_m",
+        "floating",
+        "not_in_equilibrium",
+        "max_tilt_deg",
+        "mean_tilt_deg",
+    ] {
+        assert!(v.get(key).is_some_and(serde_json::Value::is_number), "{key} missing in {v}");
+    }
+    // A squared deck stands: nothing floats, nothing out of equilibrium.
+    assert_eq!(v["items"], 20);
+    assert_eq!(v["floating"], 0);
+    assert_eq!(v["not_in_equilibrium"], 0);
+    assert!(v["max_penetration_m"].as_f64().unwrap() < 1e-9);
+}
+
+#[test]
+fn check_finds_the_staircase_out_of_equilibrium() {
+    // Three flat cards stepped 30 mm: cards 1 and 2 overhang card 0 too far.
+    let card = r#""min":[-0.0315,-0.00015,-0.044],"max":[0.0315,0.00015,0.044],"rotation":[0,0,0,1]"#;
+    let layout = format!(
+        r#"{{"items":[{{"id":"a","x":0,"z":0,{card},"position":[0,0.00015,0]}},{{"id":"b","x":0.03,"z":0,{card},"position":[0.03,0.00045,0]}},{{"id":"c","x":0.06,"z":0,{card},"position":[0.06,0.00075,0]}}]}}"#
+    );
+    let out = run_stdin(&["check", "--json"], &layout);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["not_in_equilibrium"].as_u64().unwrap() >= 1, "{v}");
+    assert_eq!(v["floating"], 0);
+    let text = run_stdin(&["check"], &layout);
+    assert!(String::from_utf8(text.stdout).unwrap().contains("out of equilibrium:"));
+}
+
+#[test]
+fn check_refuses_a_scene_without_poses() {
+    let out = run_stdin(&["check"], r#"{"items":[{"id":"a","x":0,"z":0,"size":[0.06,0.0003,0.09]}]}"#);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains(r#"item 0 (id "a"): field "position" is missing"#));
+}
+
+#[test]
+fn report_prints_a_row_per_family_count_and_mode() {
+    let out = bin().args(["report", "--piles", "1", "--counts", "2,5"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let rows = text.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| family")).count();
+    assert_eq!(rows, 6 * 2 * messypile::Mode::ALL.len(), "{text}");
+}

@@ -34,11 +34,16 @@
 //! | [`mass`] | the seed's effective centres of mass |
 //! | [`layout`](mod@layout) | the pile: items → 3D poses, per [`Mode`] |
 //! | [`item`] | `Item` and the validated `Pile` |
+//! | [`check`] | exact measures: penetration, below table, drop, contacts, tilt |
+//! | `equilibrium` (feature `equilibrium`) | static equilibrium as a linear program |
 //! | [`scene`] | seeded scene families (deal, scatter, stack, fan, thick, mixed) |
 //! | [`error`] | the one error type, naming item and field |
 //! | [`tolerance`] | every tolerance and limit, with its unit |
 //! | `json` (feature `json`) | the JSON interchange format |
 
+pub mod check;
+#[cfg(feature = "equilibrium")]
+pub mod equilibrium;
 pub mod error;
 pub mod geom;
 pub mod item;

@@ -1,0 +1,220 @@
+//! Static equilibrium of a laid-out pile (DESIGN §5), as a linear program
+//! (feature `equilibrium`, solver: Clarabel, Goulart & Chen 2024).
+//!
+//! The pile stands if there are contact forces that balance every item's
+//! weight: at every contact point a force inside the friction cone (here the
+//! 4-sided pyramid inscribed in it, generators `n ± μ t₁`, `n ± μ t₂`, so a
+//! force it accepts is always inside the true cone), and on every item the
+//! forces and torques about its centre of mass summing to zero with its
+//! weight. With slack variables on each balance equation,
+//!
+//! ```text
+//! minimise   Σ (s⁺ + s⁻)
+//! subject to E λ + s⁺ − s⁻ = w,   λ, s⁺, s⁻ ≥ 0
+//! ```
+//!
+//! gives the least total imbalance; an item is out of equilibrium when its
+//! own imbalance (the largest slack of its six equations, forces in units
+//! of its weight, torques in units of its weight times its half-diagonal)
+//! exceeds [`BALANCE_TOLERANCE`]. Each connected component of the contact
+//! graph (the table excluded) is its own LP.
+
+use crate::check::{boxes, contacts, tangents, Contact, Obb, CONTACT_TOLERANCE_M};
+use crate::geom::Pose3;
+use crate::item::Item;
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+
+/// An item whose imbalance exceeds this fraction of its weight (and of its
+/// weight times its half-diagonal, for torques) is out of equilibrium
+/// (dimensionless). Far above the solver's accuracy (~1e-8), far below any
+/// physical imbalance (a card hanging off an edge is out by ~0.1–1).
+pub const BALANCE_TOLERANCE: f64 = 1e-3;
+
+/// The default friction coefficient (card on card or felt, roughly).
+pub const DEFAULT_FRICTION: f64 = 0.5;
+
+/// Parameters of the equilibrium test.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EquilibriumParams {
+    /// Friction coefficient μ. Default [`DEFAULT_FRICTION`] = 0.5.
+    pub friction: f64,
+    /// Contact tolerance, metres. Default [`CONTACT_TOLERANCE_M`].
+    pub contact_tolerance: f64,
+    /// Imbalance past which an item is out of equilibrium. Default
+    /// [`BALANCE_TOLERANCE`].
+    pub balance_tolerance: f64,
+}
+
+impl Default for EquilibriumParams {
+    fn default() -> Self {
+        Self {
+            friction: DEFAULT_FRICTION,
+            contact_tolerance: CONTACT_TOLERANCE_M,
+            balance_tolerance: BALANCE_TOLERANCE,
+        }
+    }
+}
+
+/// The result of the equilibrium test.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Equilibrium {
+    /// Per item, its imbalance (see the module doc); `f64::INFINITY` when the
+    /// solver failed on its component.
+    pub imbalance: Vec<f64>,
+    /// Items whose imbalance exceeds the tolerance.
+    pub not_in_equilibrium: Vec<usize>,
+    /// The contacts the forces act at.
+    pub contacts: Vec<Contact>,
+}
+
+/// Tests a laid-out pile for static equilibrium.
+#[must_use]
+pub fn equilibrium(items: &[Item], poses: &[Pose3], params: EquilibriumParams) -> Equilibrium {
+    let b = boxes(items, poses);
+    let cs = contacts(&b, params.contact_tolerance);
+    let n = items.len();
+    // Connected components of the contact graph (union–find; the table is
+    // static and joins nothing).
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for c in &cs {
+        if let Some(a) = c.a {
+            let (ra, rb) = (find(&mut parent, a), find(&mut parent, c.b));
+            if ra != rb {
+                parent[ra.max(rb)] = ra.min(rb);
+            }
+        }
+    }
+    let mut members: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for i in 0..n {
+        let r = find(&mut parent, i);
+        members[r].push(i);
+    }
+    let mut by_component: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (k, c) in cs.iter().enumerate() {
+        by_component[find(&mut parent, c.b)].push(k);
+    }
+    let mut imbalance = vec![0.0; n];
+    for root in 0..n {
+        if members[root].is_empty() {
+            continue;
+        }
+        let comp_contacts: Vec<&Contact> = by_component[root].iter().map(|&k| &cs[k]).collect();
+        let r = solve_component(items, &b, &members[root], &comp_contacts, params.friction);
+        for (&i, v) in members[root].iter().zip(r) {
+            imbalance[i] = v;
+        }
+    }
+    let not_in_equilibrium = (0..n).filter(|&i| !(imbalance[i] <= params.balance_tolerance)).collect();
+    Equilibrium { imbalance, not_in_equilibrium, contacts: cs }
+}
+
+/// The imbalance of each member of one component.
+fn solve_component(items: &[Item], b: &[Obb], members: &[usize], cs: &[&Contact], mu: f64) -> Vec<f64> {
+    if cs.is_empty() {
+        // Nothing touches: the weight is unbalanced entirely.
+        return vec![1.0; members.len()];
+    }
+    let local = |i: usize| members.binary_search(&i).ok();
+    let neq = 6 * members.len();
+    // Each row's scale: forces per unit weight, torques per unit weight
+    // times the half-diagonal.
+    let scale: Vec<(f64, f64)> = members
+        .iter()
+        .map(|&i| {
+            let w = items[i].mass;
+            (1.0 / w, 1.0 / (w * items[i].bbox.size().length() * 0.5))
+        })
+        .collect();
+    // Columns of E: one per pyramid generator per contact point.
+    let mut colptr = vec![0usize];
+    let mut rowval = Vec::new();
+    let mut nzval = Vec::new();
+    let mut col = 0usize;
+    let mut push_col = |entries: &mut Vec<(usize, f64)>, col: &mut usize| {
+        entries.sort_by_key(|e| e.0);
+        for &(r, v) in entries.iter() {
+            rowval.push(r);
+            nzval.push(v);
+        }
+        // The nonnegativity row of this variable (−x + s = 0).
+        rowval.push(neq + *col);
+        nzval.push(-1.0);
+        colptr.push(rowval.len());
+        *col += 1;
+        entries.clear();
+    };
+    let mut entries: Vec<(usize, f64)> = Vec::with_capacity(12);
+    for c in cs {
+        let (t1, t2) = tangents(c.normal);
+        for &p in &c.points {
+            for t in [t1, -t1, t2, -t2] {
+                let g = c.normal + t * mu;
+                // Force +g on b, −g on a, with torques about their centres.
+                for (item, sign) in [(Some(c.b), 1.0), (c.a, -1.0)] {
+                    let Some(i) = item else { continue };
+                    let Some(k) = local(i) else { continue };
+                    let f = g * sign;
+                    let tq = (p - b[i].center).cross(f);
+                    let (sf, st) = scale[k];
+                    for (r, v) in
+                        [(0, f.x * sf), (1, f.y * sf), (2, f.z * sf), (3, tq.x * st), (4, tq.y * st), (5, tq.z * st)]
+                    {
+                        if v != 0.0 {
+                            entries.push((6 * k + r, v));
+                        }
+                    }
+                }
+                push_col(&mut entries, &mut col);
+            }
+        }
+    }
+    let nlambda = col;
+    // Slacks s⁺ (+1) and s⁻ (−1) on every equation.
+    for r in 0..neq {
+        for s in [1.0, -1.0] {
+            entries.push((r, s));
+            push_col(&mut entries, &mut col);
+        }
+    }
+    let nvar = col;
+    let a = CscMatrix::new(neq + nvar, nvar, colptr, rowval, nzval);
+    let mut rhs = vec![0.0; neq + nvar];
+    for k in 0..members.len() {
+        // Σ contact force / weight = +Y (it holds the weight up).
+        rhs[6 * k + 1] = 1.0;
+    }
+    let mut q = vec![0.0; nlambda];
+    q.resize(nvar, 1.0);
+    let p = CscMatrix::zeros((nvar, nvar));
+    let cones = [SupportedConeT::ZeroConeT(neq), SupportedConeT::NonnegativeConeT(nvar)];
+    let fail = vec![f64::INFINITY; members.len()];
+    let Ok(settings) = DefaultSettingsBuilder::default().verbose(false).max_iter(200).build() else {
+        return fail;
+    };
+    let Ok(mut solver) = DefaultSolver::new(&p, &q, &a, &rhs, &cones, settings) else {
+        return fail;
+    };
+    solver.solve();
+    if !matches!(solver.solution.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+        return fail;
+    }
+    let x = &solver.solution.x;
+    (0..members.len())
+        .map(|k| {
+            (0..6)
+                .map(|r| {
+                    let row = 6 * k + r;
+                    x[nlambda + 2 * row].max(0.0) + x[nlambda + 2 * row + 1].max(0.0)
+                })
+                .fold(0.0, f64::max)
+        })
+        .collect()
+}
