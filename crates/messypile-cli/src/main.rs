@@ -80,7 +80,7 @@ enum Command {
         #[arg(long, default_value_t = 4)]
         piles: u64,
         /// Item counts, comma-separated.
-        #[arg(long, default_value = "2,10,52,200", value_delimiter = ',')]
+        #[arg(long, default_value = "2,10,52", value_delimiter = ',')]
         counts: Vec<usize>,
         /// Modes, comma-separated (default: all).
         #[arg(long, value_delimiter = ',')]

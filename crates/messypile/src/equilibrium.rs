@@ -31,8 +31,7 @@ use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverSt
 /// physical imbalance (a card hanging off an edge is out by ~0.1–1).
 pub const BALANCE_TOLERANCE: f64 = 1e-3;
 
-/// The default friction coefficient (card on card or felt, roughly).
-pub const DEFAULT_FRICTION: f64 = 0.5;
+pub use crate::layout::DEFAULT_FRICTION;
 
 /// Parameters of the equilibrium test.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -7,6 +7,7 @@
 //! effective centre, and the pose that sits the item's bottom face on that
 //! plane.
 
+use crate::believable::{layout_believable, BelievableReport, ContactForce};
 use crate::error::Error;
 use crate::geom::{Plane, Pose2, Pose3, Quat, Vec2, Vec3};
 use crate::item::{Item, Pile};
@@ -18,19 +19,27 @@ use crate::support::{BoundedConvexHull, Support, SupportSearch};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Mode {
     /// The TabletopKit sample, faithfully, limitations included (DESIGN §2).
+    /// The default for now (see [`Mode::Believable`]).
     #[default]
     Seed,
+    /// Least potential energy subject to exact non-penetration: no
+    /// intersection, nothing floating, every item in static equilibrium
+    /// (DESIGN §3, [`crate::believable`]). Work in progress: it will become
+    /// the default once it meets its targets on every scene family (some
+    /// dense 52-card deals and thick piles do not reach the LP optimum yet).
+    Believable,
 }
 
 impl Mode {
     /// Every mode, in a stable order.
-    pub const ALL: [Self; 1] = [Self::Seed];
+    pub const ALL: [Self; 2] = [Self::Seed, Self::Believable];
 
     /// The mode's name in the JSON format and on the command line.
     #[must_use]
     pub const fn name(self) -> &'static str {
         match self {
             Self::Seed => "seed",
+            Self::Believable => "believable",
         }
     }
 
@@ -48,13 +57,38 @@ impl core::fmt::Display for Mode {
 }
 
 /// Everything that tunes a layout, with documented defaults.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Config {
-    /// The solver. Default [`Mode::Seed`].
+    /// The solver. Default [`Mode::Seed`] (for now).
     pub mode: Mode,
     /// The seed centre-of-mass solver's parameters (inset 0.1, partial
-    /// support weight 0.3).
+    /// support weight 0.3). Mode `seed` only.
     pub seed_mass: SeedMassParams,
+    /// Friction coefficient μ (default 0.5): items of mode `believable`
+    /// resting at a tilt past `atan μ` would slide, and are reported in
+    /// [`Layout::past_friction`].
+    pub friction: f64,
+    /// Bound on the rounds of sequential linear programming of mode
+    /// `believable` (default [`DEFAULT_MAX_ITERATIONS`]); the layout says
+    /// whether it converged within it.
+    pub max_iterations: u32,
+}
+
+/// Default of [`Config::friction`]: card on card or felt, roughly.
+pub const DEFAULT_FRICTION: f64 = 0.5;
+
+/// Default of [`Config::max_iterations`].
+pub const DEFAULT_MAX_ITERATIONS: u32 = 24;
+
+impl Default for Config {
+    fn default() -> Self {
+        Self {
+            mode: Mode::default(),
+            seed_mass: SeedMassParams::default(),
+            friction: DEFAULT_FRICTION,
+            max_iterations: DEFAULT_MAX_ITERATIONS,
+        }
+    }
 }
 
 impl Config {
@@ -66,15 +100,17 @@ impl Config {
 }
 
 /// How one item came to rest.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ItemResult {
     /// Its 3D pose.
     pub pose: Pose3,
-    /// The effective centre of mass the support was found under (world
-    /// table point).
+    /// The centre of mass used (world table point): the seed's effective
+    /// centre in mode `seed`, the box centre's projection in `believable`.
     pub center_of_mass: Vec2,
-    /// What it rests on, and how the search went.
-    pub search: SupportSearch,
+    /// Mode `seed`: what it rests on, and how the descent went.
+    pub search: Option<SupportSearch>,
+    /// Mode `believable`: the forces holding it up (the LP's multipliers).
+    pub contacts: Vec<ContactForce>,
 }
 
 /// A laid-out pile.
@@ -84,6 +120,11 @@ pub struct Layout {
     pub mode: Mode,
     /// Per item, in placement order.
     pub items: Vec<ItemResult>,
+    /// Mode `believable`: rounds, convergence, lifts.
+    pub report: Option<BelievableReport>,
+    /// Mode `believable`: items tilted past the friction angle `atan μ`,
+    /// which a real table would let slide.
+    pub past_friction: Vec<usize>,
 }
 
 impl Layout {
@@ -139,6 +180,25 @@ pub fn top_face(item: &Item, pose: Pose3) -> Option<(ConvexPolygon, Plane)> {
 pub fn layout_pile(pile: &Pile, config: &Config) -> Layout {
     match config.mode {
         Mode::Seed => layout_seed(pile.items(), config),
+        Mode::Believable => {
+            let items = pile.items();
+            let (poses, contacts, report) = layout_believable(items, config);
+            let friction_angle = libm::atan(config.friction.max(0.0));
+            let past_friction =
+                poses.iter().enumerate().filter(|(_, p)| p.tilt() > friction_angle).map(|(i, _)| i).collect();
+            let items = items
+                .iter()
+                .zip(poses)
+                .zip(contacts)
+                .map(|((item, pose), contacts)| ItemResult {
+                    pose,
+                    center_of_mass: pose.transform_point(item.bbox.center()).xz(),
+                    search: None,
+                    contacts,
+                })
+                .collect();
+            Layout { mode: Mode::Believable, items, report: Some(report), past_friction }
+        }
     }
 }
 
@@ -201,14 +261,19 @@ fn layout_seed(items: &[Item], config: &Config) -> Layout {
         let result = if index > 0 && fill_seed_hull(&mut hull, item, &tops) {
             let search = hull.as_ref().map_or(TABLE_SEARCH, |h| h.find_support_plane(c));
             let pose = pose_on_plane(item.pose, item.bbox.min.y, search.support.plane());
-            ItemResult { pose, center_of_mass: c, search }
+            ItemResult { pose, center_of_mass: c, search: Some(search), contacts: Vec::new() }
         } else {
-            ItemResult { pose: pose_on_table(item), center_of_mass: c, search: TABLE_SEARCH }
+            ItemResult {
+                pose: pose_on_table(item),
+                center_of_mass: c,
+                search: Some(TABLE_SEARCH),
+                contacts: Vec::new(),
+            }
         };
         tops.push(top_face(item, result.pose));
         results.push(result);
     }
-    Layout { mode: Mode::Seed, items: results }
+    Layout { mode: Mode::Seed, items: results, report: None, past_friction: Vec::new() }
 }
 
 const TABLE_SEARCH: SupportSearch = SupportSearch { support: Support::Table, steps: 0, passes: 0, converged: true };

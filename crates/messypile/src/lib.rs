@@ -31,16 +31,20 @@
 //! | [`predicates`] | exact `orient2d` and its symbolically perturbed form |
 //! | [`polygon`] | convex polygons, half-planes, clipping |
 //! | [`support`] | the seed's bounded convex hull and support-plane descent |
+//! | [`believable`] | mode `believable`: the pile as one LP on real geometry |
+//! | [`pile_lp`] | the structured active-set LP solver of the pile |
+//! | [`simplex`] | the exact three-variable LP (one item's support plane) |
 //! | [`mass`] | the seed's effective centres of mass |
 //! | [`layout`](mod@layout) | the pile: items → 3D poses, per [`Mode`] |
 //! | [`item`] | `Item` and the validated `Pile` |
 //! | [`check`] | exact measures: penetration, below table, drop, contacts, tilt |
-//! | `equilibrium` (feature `equilibrium`) | static equilibrium as a linear program |
+//! | `equilibrium` (feature `equilibrium`) | static equilibrium of any layout, with friction (an LP) |
 //! | [`scene`] | seeded scene families (deal, scatter, stack, fan, thick, mixed) |
 //! | [`error`] | the one error type, naming item and field |
 //! | [`tolerance`] | every tolerance and limit, with its unit |
 //! | `json` (feature `json`) | the JSON interchange format |
 
+pub mod believable;
 pub mod check;
 #[cfg(feature = "equilibrium")]
 pub mod equilibrium;
@@ -51,9 +55,11 @@ pub mod item;
 pub mod json;
 pub mod layout;
 pub mod mass;
+pub mod pile_lp;
 pub mod polygon;
 pub mod predicates;
 pub mod scene;
+pub mod simplex;
 pub mod support;
 pub mod tolerance;
 

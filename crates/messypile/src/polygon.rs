@@ -270,6 +270,39 @@ impl ConvexPolygon {
         buf.finish()
     }
 
+    /// `self` minus `other`, as disjoint convex pieces appended to `out`
+    /// (at most one per edge of `other`): the part outside `other`'s first
+    /// edge, then the part inside it but outside the second, and so on.
+    /// Degenerate pieces (zero area) are left out.
+    pub fn difference_into(&self, other: &Self, out: &mut Vec<Self>) {
+        let mut rest = Clip::from_polygon(self);
+        for e in other.edges() {
+            let mut outside = Clip { pts: rest.pts, len: rest.len };
+            outside.clip(HalfPlane { origin: e.origin, direction: -e.direction });
+            if outside.len >= 3 {
+                if let Some(p) = outside.finish() {
+                    out.push(p);
+                }
+            }
+            rest.clip(e);
+            if rest.len < 3 {
+                return;
+            }
+        }
+    }
+
+    /// The intersection with the half-plane `e` (its inside), or `None`
+    /// when that is empty or degenerate.
+    #[must_use]
+    pub fn clip_half_plane(&self, e: HalfPlane) -> Option<Self> {
+        let mut c = Clip::from_polygon(self);
+        c.clip(e);
+        if c.len < 3 {
+            return None;
+        }
+        c.finish()
+    }
+
     /// Whether the interiors of two convex polygons overlap (a positive-area
     /// intersection), by the separating axis theorem on the edge normals.
     /// Touching boundaries do not overlap.
@@ -398,6 +431,19 @@ mod tests {
             })
             .collect();
         assert!(ConvexPolygon::new(&star).is_err());
+    }
+
+    #[test]
+    fn difference_of_squares_tiles_the_rest() {
+        let a = sq(0.0, 0.0, 2.0, 2.0);
+        let b = sq(1.0, 1.0, 3.0, 3.0);
+        let mut out = Vec::new();
+        a.difference_into(&b, &mut out);
+        let area: f64 = out.iter().map(ConvexPolygon::area).sum();
+        assert!((area - 3.0).abs() < 1e-15, "{area}");
+        let mut none = Vec::new();
+        sq(1.5, 1.5, 2.0, 2.0).difference_into(&b, &mut none);
+        assert!(none.is_empty(), "{none:?}");
     }
 
     #[test]

@@ -28,7 +28,7 @@ fn flat_on_the_table() {
     let p = out.items[0].pose;
     assert_eq!(p.position, Vec3::new(0.1, HALF_T, -0.2));
     assert_eq!(p.tilt(), 0.0);
-    assert_eq!(out.items[0].search.support, Support::Table);
+    assert_eq!(out.items[0].search.unwrap().support, Support::Table);
 }
 
 #[test]
@@ -95,7 +95,7 @@ fn tall_aligned_stack_all_points_coplanar() {
     for (k, r) in out.items.iter().enumerate() {
         assert!(close(r.pose.position.y, k as f64 * T + HALF_T, 1e-15), "card {k}: {}", r.pose.position.y);
         assert!(r.pose.tilt() < 1e-12, "card {k} tilted {}", r.pose.tilt());
-        assert!(r.search.converged);
+        assert!(r.search.unwrap().converged);
     }
 }
 
@@ -142,10 +142,10 @@ fn topmost_card_centre_on_the_hull_diagonal_terminates() {
         let out = layout(items.clone(), &Config::with_mode(Mode::Seed)).unwrap();
         let poses: Vec<_> = out.poses().collect();
         for (i, r) in out.items.iter().enumerate() {
-            assert!(r.search.converged, "deal {s}, item {i}: {:?}", r.search);
-            assert!(r.search.passes <= 8, "deal {s}, item {i}: {} passes", r.search.passes);
+            assert!(r.search.unwrap().converged, "deal {s}, item {i}: {:?}", r.search);
+            assert!(r.search.unwrap().passes <= 8, "deal {s}, item {i}: {} passes", r.search.unwrap().passes);
             if let Some(h) = seed_support_hull(&items, &poses, i) {
-                let plane = r.search.support.plane();
+                let plane = r.search.unwrap().support.plane();
                 for &p in h.points() {
                     assert!(plane.distance(p) <= messypile::tolerance::SEED_ABOVE_PLANE_M, "deal {s}, item {i}");
                 }

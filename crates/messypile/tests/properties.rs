@@ -54,8 +54,8 @@ proptest! {
         let poses: Vec<_> = out.poses().collect();
         for (i, r) in out.items.iter().enumerate() {
             let Some(h) = seed_support_hull(&items, &poses, i) else { continue };
-            prop_assert!(r.search.converged, "item {}: {:?}", i, r.search);
-            let Support::Plane { plane, points } = r.search.support else {
+            prop_assert!(r.search.unwrap().converged, "item {}: {:?}", i, r.search);
+            let Support::Plane { plane, points } = r.search.unwrap().support else {
                 // The table: every point is at or below it.
                 prop_assert!(h.points().iter().all(|p| p.y <= 0.0));
                 continue;

@@ -1,0 +1,701 @@
+//! Mode `believable` (DESIGN §3): the pile's rest pose as the least
+//! potential energy subject to non-penetration, with every 2D pose fixed.
+//!
+//! Each item's pose is its bottom plane `y = a (x − x₀) + b (z − z₀) + e`
+//! about its 2D position `(x₀, z₀)`, placed as the seed places an item on a
+//! support plane ([`crate::layout::pose_on_plane`]). So three numbers
+//! `θ = (a, b, e)` per item. The constraints come from the real geometry at
+//! the current poses:
+//!
+//! * **table**: every bottom corner of every item at `y ≥ 0`;
+//! * **pairs**: where a later item `j` overlaps an earlier item `i` in the
+//!   table plane, `j`'s lower surface lies on or above `i`'s upper surface.
+//!   The upper surface of a box is its up-facing faces (the top, and the
+//!   sides a tilt turns up), the lower surface its down-facing faces; over
+//!   each cell where one face of each overlaps, the gap is linear, so the
+//!   condition holds exactly when it holds at the cell's corners;
+//! * **bounds**: a trust region on each slope.
+//!
+//! Heights of tilted faces are nonlinear in `θ`; each row is linearised at
+//! the current poses (central differences, step [`SLOPE_STEP`]) and the
+//! linear program ([`crate::pile_lp`]) is solved again from the new poses
+//! until they stop changing (sequential linear programming, at most
+//! [`Config::max_iterations`](crate::Config) rounds; the layout reports
+//! whether it converged). Starting from every item flat on the table, the
+//! first round is the flat-footprint LP of DESIGN §3. The LP's multipliers
+//! are the contact forces: at its optimum every item is in static
+//! equilibrium (vertical forces; [`crate::equilibrium`] checks friction).
+//!
+//! A final exact pass ([`crate::check`]'s separating-axis test) lifts each
+//! item, in placement order, along its normal by whatever penetration the
+//! linearisation left, so no output ever intersects.
+//!
+//! Rows are pruned: a pair whose whole overlap lies under a third item
+//! placed between them is implied by that item's own rows. Connected
+//! components of the overlap graph are solved as separate LPs.
+
+use crate::check::{overlapping_pairs, separation, Obb};
+use crate::geom::{Plane, Pose3, Vec2, Vec3};
+use crate::item::Item;
+use crate::layout::{pose_on_plane, Config};
+use crate::pile_lp::{solve_pile_from, PileRow};
+use crate::polygon::ConvexPolygon;
+
+/// Step of the central differences on the slopes (dimensionless): the
+/// truncation error is O(step²) ≈ 1e-12 relative, the rounding error
+/// O(ε / step) ≈ 1e-10 relative.
+pub const SLOPE_STEP: f64 = 1e-6;
+
+/// A face whose normal is closer to horizontal than this (|n_y|, the
+/// cosine of its angle to the vertical; 0.2 is 78° from vertical) is left
+/// out of the linearisation:
+/// its height over the table is ill-conditioned, and so near-vertical a face
+/// cannot carry an item above it unless the two are tilted by ~90° together.
+/// The exact final pass still separates anything it would have held apart.
+pub const FACE_MIN_NORMAL_Y: f64 = 0.2;
+
+/// The SLP stops when no slope changes by more than this (radians, about)
+/// and no height by more than this many metres in a round: 0.1 µm, a tenth
+/// of the base length (the exact final pass removes what is left).
+pub const CONVERGED_STEP: f64 = 1e-7;
+
+/// Initial trust region on each slope, per round (dimensionless, ≈ rad).
+pub const INITIAL_TRUST_REGION: f64 = 0.6;
+
+/// Pivot budget of one LP solve, per item.
+pub const PIVOTS_PER_ITEM: u32 = 40;
+
+/// An item's height may rise by at most this many times its diagonal in one
+/// round (dimensionless).
+pub const HEIGHT_STEP_SIZES: f64 = 2.0;
+
+/// A force the solver found between an item and what holds it up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactForce {
+    /// The item below (`None`: the table).
+    pub below: Option<usize>,
+    /// Where, in world space.
+    pub point: Vec3,
+    /// Vertical force, in units of weight (the item's `mass` times g).
+    pub force: f64,
+}
+
+/// Diagnostics of a believable layout.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BelievableReport {
+    /// SLP rounds run.
+    pub iterations: u32,
+    /// Whether the poses stopped changing within the bound.
+    pub converged: bool,
+    /// LP exchanges over all rounds.
+    pub pivots: u32,
+    /// Whether every LP reached its optimum (every force ≥ 0).
+    pub optimal: bool,
+    /// The largest lift the exact pass applied, metres.
+    pub max_lift: f64,
+    /// Rows in the last round's LP (after pruning).
+    pub rows: usize,
+}
+
+/// The parameters θ = (a, b, e) of one item.
+type Theta = [f64; 3];
+
+fn plane_of(item: &Item, th: Theta) -> Plane {
+    let n = Vec3::new(-th[0], 1.0, -th[1]).normalize_or(Vec3::Y);
+    Plane::from_point_normal(Vec3::new(item.pose.x, th[2], item.pose.z), n)
+}
+
+fn pose_of(item: &Item, th: Theta) -> Pose3 {
+    pose_on_plane(item.pose, item.bbox.min.y, plane_of(item, th))
+}
+
+/// One face of a box at the current pose, with its plane at θ and at the
+/// four slope-perturbed θ (for the central differences).
+#[derive(Clone, Copy)]
+struct Face {
+    poly: ConvexPolygon,
+    /// Planes at θ, a+δ, a−δ, b+δ, b−δ.
+    planes: [Plane; 5],
+    /// The bottom face, whose height is exactly `a dx + b dz + e`.
+    bottom: bool,
+    /// A side face (not the top or the bottom).
+    side: bool,
+    /// Which face (0..6).
+    id: usize,
+}
+
+impl Face {
+    /// Height at `v` and its gradient in θ.
+    fn linear(&self, item: &Item, th: Theta, v: Vec2) -> (f64, [f64; 3]) {
+        if self.bottom {
+            let (dx, dz) = (v.x - item.pose.x, v.z - item.pose.z);
+            return (th[0] * dx + th[1] * dz + th[2], [dx, dz, 1.0]);
+        }
+        let h = |k: usize| self.planes[k].height_at(v);
+        let ga = (h(1) - h(2)) / (2.0 * SLOPE_STEP);
+        let gb = (h(3) - h(4)) / (2.0 * SLOPE_STEP);
+        // A vertical move of the item moves every face by the same amount.
+        (h(0), [ga, gb, 1.0])
+    }
+}
+
+/// The 6 faces of a box: (local axis, sign). Their corners: bit patterns of
+/// `Box3::corners` with that axis's bit fixed.
+fn face_corners(axis: usize, positive: bool) -> [usize; 4] {
+    let bit = 1 << axis;
+    let others: Vec<usize> = (0..8).filter(|c| (c & bit != 0) == positive).collect();
+    // Order the 4 corners around the face: c0, c0^b1, c0^b1^b2, c0^b2.
+    let (b1, b2) = match axis {
+        0 => (2, 4),
+        1 => (1, 4),
+        _ => (1, 2),
+    };
+    let c0 = others[0];
+    [c0, c0 ^ b1, c0 ^ b1 ^ b2, c0 ^ b2]
+}
+
+struct Faces {
+    /// The item's tilt, radians.
+    tilt: f64,
+    up: Vec<Face>,
+    down: Vec<Face>,
+    /// Projection of the whole box: the convex hull of its 8 corners.
+    shadow: Option<ConvexPolygon>,
+}
+
+fn faces(item: &Item, th: Theta) -> Faces {
+    let thetas = [
+        th,
+        [th[0] + SLOPE_STEP, th[1], th[2]],
+        [th[0] - SLOPE_STEP, th[1], th[2]],
+        [th[0], th[1] + SLOPE_STEP, th[2]],
+        [th[0], th[1] - SLOPE_STEP, th[2]],
+    ];
+    let poses = thetas.map(|t| pose_of(item, t));
+    let local = item.bbox.corners();
+    let world: [Vec3; 8] = local.map(|c| poses[0].transform_point(c));
+    let mut up = Vec::new();
+    let mut down = Vec::new();
+    for axis in 0..3 {
+        for positive in [false, true] {
+            let idx = face_corners(axis, positive);
+            let mut ln = Vec3::ZERO;
+            match axis {
+                0 => ln.x = 1.0,
+                1 => ln.y = 1.0,
+                _ => ln.z = 1.0,
+            }
+            if !positive {
+                ln = -ln;
+            }
+            let n = poses[0].transform_vector(ln);
+            if n.y.abs() < FACE_MIN_NORMAL_Y {
+                continue;
+            }
+            let mut pts = idx.map(|c| world[c].xz());
+            let area2 = (pts[1] - pts[0]).cross(pts[2] - pts[0]);
+            if area2 < 0.0 {
+                pts.reverse();
+            }
+            let Ok(poly) = ConvexPolygon::new(&pts) else { continue };
+            let planes = core::array::from_fn(|k| {
+                let p = poses[k];
+                Plane::from_point_normal(p.transform_point(local[idx[0]]), p.transform_vector(ln))
+            });
+            let face = Face {
+                poly,
+                planes,
+                bottom: axis == 1 && !positive,
+                side: axis != 1,
+                id: 2 * axis + usize::from(positive),
+            };
+            if n.y > 0.0 {
+                up.push(face);
+            } else {
+                down.push(face);
+            }
+        }
+    }
+    Faces { tilt: poses[0].tilt(), up, down, shadow: shadow_of(&world) }
+}
+
+/// Convex hull of the projected corners (monotone chain), as a polygon.
+fn shadow_of(world: &[Vec3; 8]) -> Option<ConvexPolygon> {
+    let mut p: Vec<Vec2> = world.iter().map(|c| c.xz()).collect();
+    p.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.z.total_cmp(&b.z)));
+    p.dedup();
+    if p.len() < 3 {
+        return None;
+    }
+    let mut hull: Vec<Vec2> = Vec::with_capacity(16);
+    for pass in 0..2 {
+        let start = hull.len();
+        let seq: Vec<Vec2> = if pass == 0 { p.clone() } else { p.iter().rev().copied().collect() };
+        for q in seq {
+            while hull.len() >= start + 2
+                && (hull[hull.len() - 1] - hull[hull.len() - 2]).cross(q - hull[hull.len() - 2]) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(q);
+        }
+        hull.pop();
+    }
+    ConvexPolygon::new(&hull).ok()
+}
+
+/// Height of the centre of mass and its gradient in θ.
+fn com_linear(item: &Item, th: Theta) -> (f64, [f64; 3]) {
+    let c = item.bbox.center();
+    let y = |t: Theta| pose_of(item, t).transform_point(c).y;
+    let ga = (y([th[0] + SLOPE_STEP, th[1], th[2]]) - y([th[0] - SLOPE_STEP, th[1], th[2]])) / (2.0 * SLOPE_STEP);
+    let gb = (y([th[0], th[1] + SLOPE_STEP, th[2]]) - y([th[0], th[1] - SLOPE_STEP, th[2]])) / (2.0 * SLOPE_STEP);
+    (y(th), [ga, gb, 1.0])
+}
+
+/// Bottom corners (index into `Box3::corners`), their heights and gradients.
+fn bottom_corners_linear(item: &Item, th: Theta) -> [(usize, f64, [f64; 3]); 4] {
+    let local = item.bbox.corners();
+    let idx = face_corners(1, false);
+    let y = |t: Theta, c: usize| pose_of(item, t).transform_point(local[c]).y;
+    idx.map(|c| {
+        let ga =
+            (y([th[0] + SLOPE_STEP, th[1], th[2]], c) - y([th[0] - SLOPE_STEP, th[1], th[2]], c)) / (2.0 * SLOPE_STEP);
+        let gb =
+            (y([th[0], th[1] + SLOPE_STEP, th[2]], c) - y([th[0], th[1] - SLOPE_STEP, th[2]], c)) / (2.0 * SLOPE_STEP);
+        (c, y(th, c), [ga, gb, 1.0])
+    })
+}
+
+/// What a row stands for, to turn its multiplier into a contact force.
+#[derive(Clone, Copy, Debug)]
+enum RowKind {
+    /// The bottom corner (index into `Box3::corners`).
+    Table(usize),
+    Pair {
+        below: usize,
+        point: Vec2,
+        faces: (usize, usize),
+    },
+    /// A slope bound (0: +a, 1: −a, 2: +b, 3: −b).
+    Bound(usize),
+}
+
+/// A previous round's contact row is found again at the nearest corner of
+/// the same face pair within this distance, metres.
+const MATCH_DISTANCE_M: f64 = 0.01;
+
+/// Where each item's rows start: 4 table rows, 5 bounds, then its pairs.
+fn row_starts(n: usize, rows: &[PileRow]) -> Vec<usize> {
+    let mut start = vec![rows.len(); n + 1];
+    for (id, r) in rows.iter().enumerate().rev() {
+        start[r.up] = id;
+    }
+    for j in (0..n).rev() {
+        start[j] = start[j].min(start[j + 1]);
+    }
+    start
+}
+
+/// The rows of this round that stand for the previous round's active rows
+/// (same item, same kind and faces, nearest point within [`MATCH_DISTANCE_M`]), or `None`
+/// when any cannot be found.
+fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[usize]) -> Option<Vec<usize>> {
+    let mut out = Vec::with_capacity(prev.len());
+    for (k, &up) in prev.iter().zip(prev_up) {
+        let (lo, hi) = (start[up], start[up + 1]);
+        let found = match *k {
+            RowKind::Table(c) => (lo..lo + 4).find(|&id| matches!(kinds[id], RowKind::Table(cc) if cc == c)),
+            RowKind::Bound(b) => (lo + 4..lo + 9).find(|&id| matches!(kinds[id], RowKind::Bound(bb) if bb == b)),
+            RowKind::Pair { below, point, faces } => {
+                let mut best: Option<(usize, f64)> = None;
+                for id in lo..hi {
+                    if let RowKind::Pair { below: b, point: p, faces: f } = kinds[id] {
+                        if b == below && f == faces {
+                            let d = (p - point).length_squared();
+                            if d < MATCH_DISTANCE_M * MATCH_DISTANCE_M && best.is_none_or(|(_, bd)| d < bd) {
+                                best = Some((id, d));
+                            }
+                        }
+                    }
+                }
+                best.map(|(id, _)| id)
+            }
+        };
+        out.push(found?);
+    }
+    Some(out)
+}
+
+/// Builds the linearised rows at `th` (in increments δθ), with pruning.
+fn build_rows(
+    items: &[Item],
+    th: &[Theta],
+    trust: &[f64],
+    first: bool,
+    rows: &mut Vec<PileRow>,
+    kinds: &mut Vec<RowKind>,
+) {
+    rows.clear();
+    kinds.clear();
+    let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t)).collect();
+    // Candidate pairs: overlapping bounds of the shadows.
+    let boxes: Vec<Obb> = items.iter().zip(th).map(|(it, &t)| Obb::new(it, pose_of(it, t))).collect();
+    let flat: Vec<Obb> = boxes.iter().map(|b| Obb { center: Vec3::new(b.center.x, 0.0, b.center.z), ..*b }).collect();
+    // Heights do not matter for "overlap in the table plane": use the boxes
+    // moved to y = 0 and an infinite vertical margin via the y test below.
+    let mut below: Vec<Vec<usize>> = vec![Vec::new(); items.len()];
+    for (i, j) in overlapping_pairs(&flat, 0.0) {
+        below[j].push(i);
+    }
+    let mut reach_sum = 0.0;
+    for (j, item) in items.iter().enumerate() {
+        // Table: every bottom corner above y = 0.
+        for (c, h, g) in bottom_corners_linear(item, th[j]) {
+            rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs: -h });
+            kinds.push(RowKind::Table(c));
+        }
+        // Slope bounds, and a bound on the height step: an item never needs
+        // to rise by more than a few of its own sizes plus what the items
+        // below it can rise (without a bound a steep face's linearisation
+        // can throw an item far up).
+        // From the flat start an item may have to climb over everything
+        // placed before it; afterwards steps are local.
+        let own = HEIGHT_STEP_SIZES * item.bbox.size().length();
+        reach_sum += own;
+        let reach = if first { reach_sum } else { own };
+        for (slot, (g, bound)) in [
+            ([1.0, 0.0, 0.0], trust[j]),
+            ([-1.0, 0.0, 0.0], trust[j]),
+            ([0.0, 1.0, 0.0], trust[j]),
+            ([0.0, -1.0, 0.0], trust[j]),
+            ([0.0, 0.0, -1.0], reach),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs: -bound });
+            kinds.push(RowKind::Bound(slot));
+        }
+        let Some(sj) = fs[j].shadow else { continue };
+        // What of j's shadow is not yet covered by a later-placed item
+        // below it: earlier items, most recent first, can only hold j up
+        // where they show through (the rest is implied, point by point, by
+        // the items in between). A conservative superset when the piece
+        // budget runs out.
+        below[j].sort_unstable_by(|a, b| b.cmp(a));
+        let mut uncovered: Vec<ConvexPolygon> = vec![sj];
+        let mut pair_points: Vec<(usize, usize, Vec2)> = Vec::new();
+        let mut next: Vec<ConvexPolygon> = Vec::new();
+        for &i in &below[j] {
+            if uncovered.is_empty() {
+                break;
+            }
+            let Some(si) = fs[i].shadow else { continue };
+            // Visible through some uncovered piece? Then i can hold j up:
+            // rows at the corners of the face cells over their whole
+            // overlap (cutting them to the pieces would only add
+            // near-duplicate rows, which make the LP degenerate).
+            let touched = uncovered.iter().any(|p| p.intersection(&si).is_some_and(|r| r.area() >= MIN_PIECE_AREA_M2));
+            if touched {
+                pair_points.clear();
+                let sides = fs[i].tilt + fs[j].tilt > SIDE_FACE_TILT_SUM;
+                for fi in fs[i].up.iter().filter(|f| sides || !f.side) {
+                    let Some(fr) = fi.poly.intersection(&sj) else { continue };
+                    for gj in fs[j].down.iter().filter(|f| sides || !f.side) {
+                        let Some(cell) = fr.intersection(&gj.poly) else { continue };
+                        for &v in cell.corners() {
+                            // Corners of neighbouring cells coincide; nearly
+                            // coincident rows only make the LP degenerate.
+                            if pair_points.iter().any(|&(fa, ga, p): &(usize, usize, Vec2)| {
+                                fa == fi.id
+                                    && ga == gj.id
+                                    && (p - v).length_squared() < MERGE_DISTANCE_M * MERGE_DISTANCE_M
+                            }) {
+                                continue;
+                            }
+                            pair_points.push((fi.id, gj.id, v));
+                            let (hf, gf) = fi.linear(&items[i], th[i], v);
+                            let (hg, gg) = gj.linear(item, th[j], v);
+                            rows.push(PileRow { up: j, down: Some(i), g_up: gg, g_down: gf.map(|x| -x), rhs: hf - hg });
+                            kinds.push(RowKind::Pair { below: i, point: v, faces: (fi.id, gj.id) });
+                        }
+                    }
+                }
+            }
+            if !touched || uncovered.len() > MAX_UNCOVERED_PIECES {
+                continue;
+            }
+            next.clear();
+            for piece in &uncovered {
+                if piece.overlaps(&si) {
+                    piece.difference_into(&si, &mut next);
+                } else {
+                    next.push(*piece);
+                }
+            }
+            next.retain(|p| p.area() >= MIN_PIECE_AREA_M2);
+            core::mem::swap(&mut uncovered, &mut next);
+        }
+    }
+}
+
+/// Corners of one face pair closer than this are one row, metres (0.1 µm).
+pub const MERGE_DISTANCE_M: f64 = 1e-7;
+
+/// Side faces of a pair take part only when the two items' tilts add up
+/// to more than this (radians, 45°). A side face is steeper than 90° minus
+/// its item's tilt, and a rigid bottom face can only dip below the top
+/// face's edge into it when it is steeper still; below 45° together with a
+/// margin that never happens, and leaving them out keeps the LP small and
+/// free of near-duplicate rows. (The exact final pass is the backstop.)
+pub const SIDE_FACE_TILT_SUM: f64 = core::f64::consts::FRAC_PI_4;
+
+/// Uncovered pieces smaller than this are dropped, m² (10 µm × 10 µm): an
+/// item's rigid bottom cannot dip measurably into a hole that small.
+pub const MIN_PIECE_AREA_M2: f64 = 1e-10;
+
+/// Past this many uncovered pieces the bookkeeping stops subtracting (the
+/// rows then stay correct, only more numerous).
+pub const MAX_UNCOVERED_PIECES: usize = 48;
+
+/// Connected components of the pair rows (union–find, smallest index as
+/// the root, so the grouping is deterministic).
+fn components(n: usize, rows: &[PileRow]) -> Vec<usize> {
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for r in rows {
+        if let Some(d) = r.down {
+            let (a, b) = (find(&mut parent, r.up), find(&mut parent, d));
+            if a != b {
+                parent[a.max(b)] = a.min(b);
+            }
+        }
+    }
+    (0..n).map(|i| find(&mut parent, i)).collect()
+}
+
+/// The result of one LP round: increments, forces, statistics.
+struct Round {
+    delta: Vec<Theta>,
+    forces: Vec<(usize, f64)>,
+    pivots: u32,
+    optimal: bool,
+}
+
+fn solve_round(items: &[Item], th: &[Theta], rows: &[PileRow], warm: Option<&[usize]>) -> Round {
+    let n = items.len();
+    let comp = components(n, rows);
+    let mut members: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (i, &c) in comp.iter().enumerate() {
+        members[c].push(i);
+    }
+    let mut rows_of: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (id, r) in rows.iter().enumerate() {
+        rows_of[comp[r.up]].push(id);
+    }
+    let mut delta = vec![[0.0; 3]; n];
+    let mut forces = Vec::new();
+    let mut pivots = 0;
+    let mut optimal = true;
+    let mut local = vec![usize::MAX; n];
+    for root in 0..n {
+        let m = &members[root];
+        if m.is_empty() {
+            continue;
+        }
+        for (k, &i) in m.iter().enumerate() {
+            local[i] = k;
+        }
+        let c: Vec<[f64; 3]> = m
+            .iter()
+            .map(|&i| {
+                let (_, g) = com_linear(&items[i], th[i]);
+                g.map(|v| v * items[i].mass)
+            })
+            .collect();
+        let lrows: Vec<PileRow> = rows_of[root]
+            .iter()
+            .map(|&id| {
+                let r = rows[id];
+                PileRow { up: local[r.up], down: r.down.map(|d| local[d]), ..r }
+            })
+            .collect();
+        let per = PIVOTS_PER_ITEM;
+        // The warm start restricted to this component, in local row ids.
+        let start: Option<Vec<usize>> = warm.and_then(|w| {
+            let mut lid = vec![usize::MAX; rows.len()];
+            for (k, &id) in rows_of[root].iter().enumerate() {
+                lid[id] = k;
+            }
+            let mine: Vec<usize> = w.iter().filter(|&&id| comp[rows[id].up] == root).map(|&id| lid[id]).collect();
+            (mine.len() == 3 * m.len()).then_some(mine)
+        });
+        match solve_pile_from(&c, &lrows, start.as_deref(), 64 + per * m.len() as u32) {
+            Ok(s) => {
+                for (k, &i) in m.iter().enumerate() {
+                    delta[i] = s.x[k];
+                }
+                forces.extend(s.active.iter().map(|&(lid, l)| (rows_of[root][lid], l)));
+                pivots += s.pivots;
+                optimal &= s.optimal;
+            }
+            Err(_) => optimal = false,
+        }
+    }
+    Round { delta, forces, pivots, optimal }
+}
+
+/// The best state seen: its merit, parameters, forces, rows and their kinds.
+type Snapshot = (f64, Vec<Theta>, Vec<(usize, f64)>, Vec<PileRow>, Vec<RowKind>);
+
+/// Lays out items in mode `believable`. Returns poses, per-item contact
+/// forces, and the diagnostics.
+#[must_use]
+pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport) {
+    let n = items.len();
+    let mut th: Vec<Theta> = vec![[0.0; 3]; n];
+    let mut trust = vec![INITIAL_TRUST_REGION; n];
+    let mut last_delta: Vec<Theta> = vec![[0.0; 3]; n];
+    let mut rows = Vec::new();
+    let mut kinds = Vec::new();
+    let mut report = BelievableReport { optimal: true, ..BelievableReport::default() };
+    let mut forces = Vec::new();
+    let mut best: Snapshot = (f64::INFINITY, Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut prev_active: Vec<RowKind> = Vec::new();
+    let mut prev_up: Vec<usize> = Vec::new();
+    for iter in 0..config.max_iterations.max(1) {
+        build_rows(items, &th, &trust, iter == 0, &mut rows, &mut kinds);
+        // Warm start from the previous round's active rows, where they can
+        // all be found again (the optimum moves little between rounds).
+        let start = row_starts(n, &rows);
+        let warm = if prev_active.is_empty() { None } else { map_active(&prev_active, &prev_up, &kinds, &start) };
+        let round = solve_round(items, &th, &rows, warm.as_deref());
+        prev_active = round.forces.iter().map(|&(id, _)| kinds[id]).collect();
+        prev_up = round.forces.iter().map(|&(id, _)| rows[id].up).collect();
+        report.iterations = iter + 1;
+        report.pivots += round.pivots;
+        report.optimal = round.optimal;
+        report.rows = rows.len();
+        forces = round.forces;
+        let mut biggest = 0.0f64;
+        for j in 0..n {
+            let d = round.delta[j];
+            for k in 0..3 {
+                th[j][k] += d[k];
+            }
+            biggest = biggest.max(d[0].abs()).max(d[1].abs()).max(d[2].abs());
+            // Shrink the trust region of a slope that reverses (the
+            // linearisation overshot); grow it back while steps run into it.
+            let reversed = (0..2).any(|k| d[k] * last_delta[j][k] < 0.0 && d[k].abs() > 1e-7);
+            let at_bound = (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]);
+            if reversed {
+                trust[j] = (trust[j] * 0.5).max(1e-4);
+            } else if at_bound {
+                trust[j] = (trust[j] * 2.0).min(INITIAL_TRUST_REGION);
+            }
+            last_delta[j] = d;
+        }
+        // Keep the best state seen (least exact penetration; a later one on
+        // ties): sequential LP on a nonsmooth problem is not monotone, and a
+        // round whose LP failed or wandered must not be the answer.
+        let merit = if round.optimal { exact_violation(items, &th) } else { f64::INFINITY };
+        if merit <= best.0 {
+            best = (merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
+        }
+        if iter > 0 && biggest < CONVERGED_STEP {
+            report.converged = true;
+            break;
+        }
+    }
+    if best.0.is_finite() {
+        (_, th, forces, rows, kinds) = best;
+    }
+    let mut poses: Vec<Pose3> = items.iter().zip(&th).map(|(it, &t)| pose_of(it, t)).collect();
+    report.max_lift = lift_clear(items, &mut poses);
+    // Forces per item, from the last round's multipliers.
+    let mut per: Vec<Vec<ContactForce>> = vec![Vec::new(); n];
+    for (id, l) in forces {
+        if !(l > 0.0) {
+            continue;
+        }
+        let r = rows[id];
+        match kinds[id] {
+            RowKind::Table(c) => {
+                let point = poses[r.up].transform_point(items[r.up].bbox.corners()[c]);
+                per[r.up].push(ContactForce { below: None, point, force: l });
+            }
+            RowKind::Pair { below, point, .. } => {
+                let y = Plane::from_point_normal(poses[r.up].transform_point(items[r.up].bbox.min), poses[r.up].up())
+                    .height_at(point);
+                per[r.up].push(ContactForce { below: Some(below), point: point.with_y(y), force: l });
+            }
+            RowKind::Bound(_) => {}
+        }
+    }
+    (poses, per, report)
+}
+
+/// The largest exact penetration between any two items or into the table at
+/// `th`, metres (separating axes on pairs with overlapping bounds).
+fn exact_violation(items: &[Item], th: &[Theta]) -> f64 {
+    let boxes: Vec<Obb> = items.iter().zip(th).map(|(it, &t)| Obb::new(it, pose_of(it, t))).collect();
+    let mut worst = boxes.iter().map(|b| -b.lowest()).fold(0.0f64, f64::max);
+    for (i, j) in overlapping_pairs(&boxes, 0.0) {
+        worst = worst.max(-separation(&boxes[i], &boxes[j]).0);
+    }
+    worst
+}
+
+/// The exact pass: each item, in placement order, is lifted along its
+/// normal until it intersects neither the table nor any earlier item.
+/// Returns the largest lift.
+fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
+    let mut max_lift = 0.0f64;
+    let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
+    for j in 0..items.len() {
+        let n = poses[j].up();
+        let mut total = 0.0;
+        for _round in 0..16 {
+            let mut need = 0.0f64;
+            let low = boxes[j].lowest();
+            if low < 0.0 {
+                need = need.max(-low / n.y.max(1e-3));
+            }
+            let (lo_j, hi_j) = boxes[j].aabb();
+            for i in 0..j {
+                let (lo_i, hi_i) = boxes[i].aabb();
+                if lo_i.x > hi_j.x
+                    || lo_j.x > hi_i.x
+                    || lo_i.z > hi_j.z
+                    || lo_j.z > hi_i.z
+                    || lo_i.y > hi_j.y
+                    || lo_j.y > hi_i.y
+                {
+                    continue;
+                }
+                let (s, axis) = separation(&boxes[i], &boxes[j]);
+                if s < 0.0 {
+                    // Moving j by d along n opens the gap on `axis` by d (n·axis).
+                    need = need.max(-s / n.dot(axis).max(0.05));
+                }
+            }
+            if !(need > 0.0) {
+                break;
+            }
+            // A hair more than needed, so the separation is ≥ 0 after rounding.
+            let d = need * (1.0 + 1e-9) + 1e-15;
+            poses[j].position += n * d;
+            boxes[j] = Obb::new(&items[j], poses[j]);
+            total += d;
+        }
+        max_lift = max_lift.max(total);
+    }
+    max_lift
+}

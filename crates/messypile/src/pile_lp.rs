@@ -1,0 +1,705 @@
+//! The whole pile as one linear program, solved by an active-set (primal
+//! simplex) method that uses the pile's structure (DESIGN §3).
+//!
+//! Each item `j` has three variables `xⱼ` (its bottom plane's two slopes and
+//! height, or increments of them). Each row couples at most two items, the
+//! upper `u` and the lower `d < u` (or the table):
+//!
+//! ```text
+//! minimise   Σⱼ cⱼ · xⱼ                        (potential energy)
+//! subject to g_up · x_u + g_down · x_d ≥ rhs    (u on or above d)
+//! ```
+//!
+//! Why not a general solver: the start is already a vertex of a very
+//! particular shape. Solving each item in placement order with everything
+//! below it fixed (a three-variable LP, [`crate::simplex`]) gives a
+//! feasible point where every item has three active rows of its own, so the
+//! active matrix `B₀` is block lower-triangular with 3 × 3 diagonal blocks:
+//! `B₀ x = r` is forward substitution item by item, `B₀ᵀ λ = c` backward,
+//! both O(N). The multipliers `λ` of the active rows are the contact
+//! forces. Where they are all ≥ 0 the start is optimal: a static
+//! equilibrium. Otherwise the row with the most negative force is released
+//! (the item tips off that support, carrying what lies on it), the step
+//! stops at the first row that becomes active, and that row enters. Each
+//! such exchange is a rank-one change of the active matrix, kept as a
+//! Sherman–Morrison–Woodbury correction of `B₀` (a k × k capacitance matrix
+//! after k exchanges), so a pivot costs O(N·k), not O(N³). Dantzig's rule
+//! is used until a run of degenerate pivots, then Bland's rule, which
+//! cannot cycle. Everything is sequential f64 arithmetic: the same bits on
+//! every target.
+
+use crate::simplex::{solve3, solve_lp3, Row3};
+
+/// One row of the pile LP: `g_up · x[up] + g_down · x[down] ≥ rhs`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PileRow {
+    /// The item the row holds up (it must be above `down`).
+    pub up: usize,
+    /// The item below, or `None` for the table or a bound.
+    pub down: Option<usize>,
+    /// Coefficients on `x[up]`.
+    pub g_up: [f64; 3],
+    /// Coefficients on `x[down]` (ignored without `down`).
+    pub g_down: [f64; 3],
+    /// Right-hand side.
+    pub rhs: f64,
+}
+
+/// The solution of a pile LP.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PileSolution {
+    /// The variables, 3 per item.
+    pub x: Vec<[f64; 3]>,
+    /// The active rows (3 per item) and their multipliers (forces).
+    pub active: Vec<(usize, f64)>,
+    /// Exchanges made after the start.
+    pub pivots: u32,
+    /// False when the pivot limit stopped the search before every
+    /// multiplier was ≥ 0 (the point is still feasible).
+    pub optimal: bool,
+}
+
+/// Why a pile LP could not be solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PileLpError {
+    /// Item `0`'s own rows do not pin it (its start LP is unbounded or
+    /// degenerate).
+    Start(usize),
+}
+
+/// Multipliers above `-FORCE_EPS × (largest weight)` count as ≥ 0.
+const FORCE_EPS: f64 = 1e-12;
+/// Directions with `|a·d|` below this (relative) do not block a step.
+const STEP_EPS: f64 = 1e-12;
+/// Rows may be violated by this much within a step (Harris's tolerance),
+/// metres: far below anything measurable, far above rounding.
+pub const FEASIBILITY_TOL_M: f64 = 1e-11;
+/// Size of the anti-degeneracy shift of the right-hand sides, metres.
+pub const DEGENERACY_SHIFT_M: f64 = 1e-12;
+/// Degenerate pivots in a row before Bland's rule takes over.
+const DEGENERATE_RUN: u32 = 20;
+
+fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn row_dot(r: &PileRow, x: &[f64]) -> f64 {
+    let mut s = dot3(r.g_up, [x[3 * r.up], x[3 * r.up + 1], x[3 * r.up + 2]]);
+    if let Some(d) = r.down {
+        s += dot3(r.g_down, [x[3 * d], x[3 * d + 1], x[3 * d + 2]]);
+    }
+    s
+}
+
+/// The block lower-triangular start matrix and its solves.
+struct TriBase<'a> {
+    rows: &'a [PileRow],
+    /// Row id at each position (position 3j + k belongs to item j).
+    w0: Vec<usize>,
+    /// Inverse of each item's 3 × 3 diagonal block (rows = its g_up).
+    inv: Vec<[[f64; 3]; 3]>,
+    /// For each item, the start positions whose `down` is that item.
+    below_of: Vec<Vec<usize>>,
+}
+
+impl TriBase<'_> {
+    /// Solves `B₀ y = r` (forward, items in placement order).
+    fn solve(&self, r: &[f64]) -> Vec<f64> {
+        let n = self.inv.len();
+        let mut y = vec![0.0; 3 * n];
+        for j in 0..n {
+            let mut b = [0.0; 3];
+            for k in 0..3 {
+                let p = 3 * j + k;
+                let row = &self.rows[self.w0[p]];
+                let mut v = r[p];
+                if let Some(d) = row.down {
+                    v -= dot3(row.g_down, [y[3 * d], y[3 * d + 1], y[3 * d + 2]]);
+                }
+                b[k] = v;
+            }
+            let m = &self.inv[j];
+            for k in 0..3 {
+                y[3 * j + k] = dot3(m[k], b);
+            }
+        }
+        y
+    }
+
+    /// Solves `B₀ᵀ λ = c` (backward).
+    fn solve_t(&self, c: &[f64]) -> Vec<f64> {
+        let n = self.inv.len();
+        let mut lam = vec![0.0; 3 * n];
+        for j in (0..n).rev() {
+            let mut rhs = [c[3 * j], c[3 * j + 1], c[3 * j + 2]];
+            for &p in &self.below_of[j] {
+                let g = self.rows[self.w0[p]].g_down;
+                for k in 0..3 {
+                    rhs[k] -= g[k] * lam[p];
+                }
+            }
+            // Gⱼᵀ λⱼ = rhs  →  λⱼ = (Gⱼ⁻¹)ᵀ rhs.
+            let m = &self.inv[j];
+            for k in 0..3 {
+                lam[3 * j + k] = m[0][k] * rhs[0] + m[1][k] * rhs[1] + m[2][k] * rhs[2];
+            }
+        }
+        lam
+    }
+}
+
+/// A dense LU factorisation `P B = L U` (partial pivoting), for a warm
+/// start from an arbitrary active set.
+struct DenseBase {
+    n: usize,
+    lu: Vec<f64>,
+    perm: Vec<usize>,
+}
+
+impl DenseBase {
+    fn factor(mut a: Vec<f64>, n: usize) -> Option<Self> {
+        let mut perm: Vec<usize> = (0..n).collect();
+        let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+        for k in 0..n {
+            let mut p = k;
+            for r in k + 1..n {
+                if a[r * n + k].abs() > a[p * n + k].abs() {
+                    p = r;
+                }
+            }
+            if !(a[p * n + k].abs() > 1e-13 * scale) {
+                return None;
+            }
+            if p != k {
+                for c in 0..n {
+                    a.swap(k * n + c, p * n + c);
+                }
+                perm.swap(k, p);
+            }
+            let piv = a[k * n + k];
+            for r in k + 1..n {
+                let f = a[r * n + k] / piv;
+                if f != 0.0 {
+                    a[r * n + k] = f;
+                    for c in k + 1..n {
+                        a[r * n + c] -= f * a[k * n + c];
+                    }
+                } else {
+                    a[r * n + k] = 0.0;
+                }
+            }
+        }
+        Some(Self { n, lu: a, perm })
+    }
+
+    fn solve(&self, b: &[f64]) -> Vec<f64> {
+        let n = self.n;
+        let mut y: Vec<f64> = self.perm.iter().map(|&p| b[p]).collect();
+        for r in 0..n {
+            let mut s = y[r];
+            for c in 0..r {
+                s -= self.lu[r * n + c] * y[c];
+            }
+            y[r] = s;
+        }
+        for r in (0..n).rev() {
+            let mut s = y[r];
+            for c in r + 1..n {
+                s -= self.lu[r * n + c] * y[c];
+            }
+            y[r] = s / self.lu[r * n + r];
+        }
+        y
+    }
+
+    fn solve_t(&self, c: &[f64]) -> Vec<f64> {
+        let n = self.n;
+        // Uᵀ z = c, Lᵀ w = z, y = Pᵀ w.
+        let mut z = c.to_vec();
+        for r in 0..n {
+            let mut s = z[r];
+            for k in 0..r {
+                s -= self.lu[k * n + r] * z[k];
+            }
+            z[r] = s / self.lu[r * n + r];
+        }
+        for r in (0..n).rev() {
+            let mut s = z[r];
+            for k in r + 1..n {
+                s -= self.lu[k * n + r] * z[k];
+            }
+            z[r] = s;
+        }
+        let mut y = vec![0.0; n];
+        for (k, &p) in self.perm.iter().enumerate() {
+            y[p] = z[k];
+        }
+        y
+    }
+}
+
+/// The start matrix: block-triangular (cold start) or dense (warm start).
+enum Base<'a> {
+    Tri(TriBase<'a>),
+    Dense(DenseBase),
+}
+
+impl Base<'_> {
+    fn n3(&self) -> usize {
+        match self {
+            Self::Tri(t) => 3 * t.inv.len(),
+            Self::Dense(d) => d.n,
+        }
+    }
+
+    fn solve(&self, r: &[f64]) -> Vec<f64> {
+        match self {
+            Self::Tri(t) => t.solve(r),
+            Self::Dense(d) => d.solve(r),
+        }
+    }
+
+    fn solve_t(&self, c: &[f64]) -> Vec<f64> {
+        match self {
+            Self::Tri(t) => t.solve_t(c),
+            Self::Dense(d) => d.solve_t(c),
+        }
+    }
+}
+
+fn invert3(g: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
+    let mut inv = [[0.0; 3]; 3];
+    for col in 0..3 {
+        let mut e = [0.0; 3];
+        e[col] = 1.0;
+        let x = solve3(g, e)?;
+        for k in 0..3 {
+            inv[k][col] = x[k];
+        }
+    }
+    Some(inv)
+}
+
+/// Rank-one updates of the active matrix: `B = B₀ + Σ e_{p_i} v_iᵀ`.
+struct Updates {
+    pos: Vec<usize>,
+    /// `v_i` as sparse (index, value) pairs over the 3N variables.
+    v: Vec<Vec<(usize, f64)>>,
+    /// `z_i = B₀⁻¹ e_{p_i}`.
+    z: Vec<Vec<f64>>,
+    /// `w_i = B₀⁻ᵀ v_i`.
+    w: Vec<Vec<f64>>,
+    /// Inverse of the capacitance matrix `C = I + Vᵀ Z`, row-major k × k.
+    cinv: Vec<f64>,
+}
+
+impl Updates {
+    fn new() -> Self {
+        Self { pos: Vec::new(), v: Vec::new(), z: Vec::new(), w: Vec::new(), cinv: Vec::new() }
+    }
+
+    fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    fn vdot(v: &[(usize, f64)], y: &[f64]) -> f64 {
+        v.iter().map(|&(i, a)| a * y[i]).sum()
+    }
+
+    /// `B⁻¹ r` from `y = B₀⁻¹ r`: `y - Z C⁻¹ (Vᵀ y)`.
+    fn apply(&self, mut y: Vec<f64>) -> Vec<f64> {
+        let k = self.len();
+        if k == 0 {
+            return y;
+        }
+        let vy: Vec<f64> = self.v.iter().map(|v| Self::vdot(v, &y)).collect();
+        for a in 0..k {
+            let s: f64 = (0..k).map(|b| self.cinv[a * k + b] * vy[b]).sum();
+            if s != 0.0 {
+                for (yi, zi) in y.iter_mut().zip(&self.z[a]) {
+                    *yi -= zi * s;
+                }
+            }
+        }
+        y
+    }
+
+    /// `B⁻ᵀ c` from `l = B₀⁻ᵀ c`: `l - W C⁻ᵀ (Uᵀ l)`.
+    fn apply_t(&self, mut l: Vec<f64>) -> Vec<f64> {
+        let k = self.len();
+        if k == 0 {
+            return l;
+        }
+        let ul: Vec<f64> = self.pos.iter().map(|&p| l[p]).collect();
+        for a in 0..k {
+            let s: f64 = (0..k).map(|b| self.cinv[b * k + a] * ul[b]).sum();
+            if s != 0.0 {
+                for (li, wi) in l.iter_mut().zip(&self.w[a]) {
+                    *li -= wi * s;
+                }
+            }
+        }
+        l
+    }
+
+    /// Adds the update `e_p vᵀ`, growing `C⁻¹` by bordering. Returns false
+    /// when the new capacitance matrix is (near) singular.
+    fn push(&mut self, base: &Base<'_>, p: usize, v: Vec<(usize, f64)>) -> bool {
+        let n3 = base.n3();
+        let mut e = vec![0.0; n3];
+        e[p] = 1.0;
+        let z = base.solve(&e);
+        let mut vd = vec![0.0; n3];
+        for &(i, a) in &v {
+            vd[i] += a;
+        }
+        let w = base.solve_t(&vd);
+        let k = self.len();
+        // New border: column u_a = v_a · z (a < k), row r_b = v · z_b, corner d.
+        let col: Vec<f64> = self.v.iter().map(|va| Self::vdot(va, &z)).collect();
+        let row: Vec<f64> = self.z.iter().map(|zb| Self::vdot(&v, zb)).collect();
+        let d = 1.0 + Self::vdot(&v, &z);
+        // Schur complement s = d - row · C⁻¹ · col.
+        let cinv_col: Vec<f64> = (0..k).map(|a| (0..k).map(|b| self.cinv[a * k + b] * col[b]).sum()).collect();
+        let row_cinv: Vec<f64> = (0..k).map(|b| (0..k).map(|a| row[a] * self.cinv[a * k + b]).sum()).collect();
+        let s = d - (0..k).map(|a| row[a] * cinv_col[a]).sum::<f64>();
+        if !(s.abs() > 1e-13) || !s.is_finite() {
+            return false;
+        }
+        let mut next = vec![0.0; (k + 1) * (k + 1)];
+        for a in 0..k {
+            for b in 0..k {
+                next[a * (k + 1) + b] = self.cinv[a * k + b] + cinv_col[a] * row_cinv[b] / s;
+            }
+            next[a * (k + 1) + k] = -cinv_col[a] / s;
+            next[k * (k + 1) + a] = -row_cinv[a] / s;
+        }
+        next[k * (k + 1) + k] = 1.0 / s;
+        self.cinv = next;
+        self.pos.push(p);
+        self.v.push(v);
+        self.z.push(z);
+        self.w.push(w);
+        true
+    }
+}
+
+/// The sparse full-length vector of row `r`.
+fn row_vec(r: &PileRow) -> Vec<(usize, f64)> {
+    let mut v: Vec<(usize, f64)> = (0..3).map(|k| (3 * r.up + k, r.g_up[k])).collect();
+    if let Some(d) = r.down {
+        v.extend((0..3).map(|k| (3 * d + k, r.g_down[k])));
+    }
+    v
+}
+
+/// Solves the pile LP: `c[j]` is item `j`'s objective, `rows` every row.
+/// Rows of item `j` (`up == j`) must pin it given the items below (every
+/// item needs rows bounding all three of its variables, e.g. table rows
+/// under its footprint and bounds on its slopes).
+///
+/// # Errors
+/// [`PileLpError::Start`] naming the first item whose own rows do not pin
+/// it.
+pub fn solve_pile(c: &[[f64; 3]], rows: &[PileRow], max_pivots: u32) -> Result<PileSolution, PileLpError> {
+    solve_pile_from(c, rows, None, max_pivots)
+}
+
+/// [`solve_pile`] from a given active set (`3 N` row ids, e.g. the optimum
+/// of a nearby LP): a warm start that usually needs only a few exchanges.
+/// Falls back to the cold start when those rows are singular. Rows the warm
+/// point violates (by linearisation error) are relaxed to it.
+///
+/// # Errors
+/// As [`solve_pile`].
+pub fn solve_pile_from(
+    c: &[[f64; 3]],
+    rows: &[PileRow],
+    start: Option<&[usize]>,
+    max_pivots: u32,
+) -> Result<PileSolution, PileLpError> {
+    // Break degeneracy: loosen row r by a tiny, fixed, row-dependent amount
+    // (at most 2 pm), so no two rows meet a vertex at exactly the same
+    // slack and pivots are rarely degenerate (Charnes 1952, in spirit).
+    let mut perturbed: Vec<PileRow> = rows
+        .iter()
+        .enumerate()
+        .map(|(r, row)| {
+            let frac = (r as f64 * 0.618_033_988_749_894_9).fract();
+            PileRow { rhs: row.rhs - DEGENERACY_SHIFT_M * (1.0 + frac), ..*row }
+        })
+        .collect();
+    let n = c.len();
+    let warm = start.filter(|w| w.len() == 3 * n && w.iter().all(|&id| id < rows.len())).and_then(|w| {
+        let n3 = 3 * n;
+        let mut a = vec![0.0; n3 * n3];
+        for (p, &id) in w.iter().enumerate() {
+            for (i, v) in row_vec(&perturbed[id]) {
+                a[p * n3 + i] += v;
+            }
+        }
+        let lu = DenseBase::factor(a, n3)?;
+        let rhs: Vec<f64> = w.iter().map(|&id| perturbed[id].rhs).collect();
+        let x = lu.solve(&rhs);
+        x.iter().all(|v| v.is_finite()).then_some((w.to_vec(), lu, x))
+    });
+    let (base, mut x, w0) = match warm {
+        Some((w, lu, x)) => {
+            for r in perturbed.iter_mut() {
+                let v = row_dot(r, &x);
+                if v < r.rhs {
+                    r.rhs = v;
+                }
+            }
+            (Base::Dense(lu), x, w)
+        }
+        None => {
+            let (tri, x) = cold_start(c, &perturbed)?;
+            let w0 = tri.w0.clone();
+            (Base::Tri(tri), x, w0)
+        }
+    };
+    let rows = &perturbed[..];
+    let base = match base {
+        Base::Tri(t) => Base::Tri(TriBase { rows, ..t }),
+        d => d,
+    };
+    let cvec: Vec<f64> = c.iter().flatten().copied().collect();
+    let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let mut active = w0;
+    let mut in_active = vec![false; rows.len()];
+    for &id in &active {
+        in_active[id] = true;
+    }
+    let mut upd = Updates::new();
+    let mut pivots = 0u32;
+    let mut degenerate = 0u32;
+    let mut bland = false;
+    let mut optimal = false;
+    let mut lam = upd.apply_t(base.solve_t(&cvec));
+    // The Woodbury correction grows by one per exchange and each solve costs
+    // O(N·k): past this many exchanges the search stops at the feasible
+    // point it has (reported as not optimal), so work stays bounded.
+    let max_updates = 6 * n + 64;
+    while pivots < max_pivots && upd.len() < max_updates {
+        // Leaving row: the most negative force (Bland: the first negative).
+        // Once a run of degenerate pivots is seen, Bland's rule stays on for
+        // the rest of the solve: with it the method cannot cycle.
+        bland |= degenerate >= DEGENERATE_RUN;
+        let mut leave: Option<(usize, f64)> = None;
+        for (p, &l) in lam.iter().enumerate() {
+            if l < -FORCE_EPS * wmax {
+                // Dantzig's rule is poor here: the largest negative forces
+                // are at the bottom, under everything, and releasing one
+                // moves the whole pile. Release the topmost item's support
+                // first (ties: the most negative), as a pile settles from
+                // the top; its load then flows down.
+                let better = match leave {
+                    None => true,
+                    Some((pp, ll)) => {
+                        let (u, uu) = (rows[active[p]].up, rows[active[pp]].up);
+                        if bland {
+                            active[p] < active[pp]
+                        } else {
+                            u > uu || (u == uu && (l < ll || (l == ll && active[p] < active[pp])))
+                        }
+                    }
+                };
+                if better {
+                    leave = Some((p, l));
+                }
+            }
+        }
+        let Some((p, _)) = leave else {
+            optimal = true;
+            break;
+        };
+        // Direction: keep every other active row, move off row p.
+        let mut e = vec![0.0; 3 * n];
+        e[p] = 1.0;
+        let d = upd.apply(base.solve(&e));
+        let dnorm = d.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+        // Harris's two-pass ratio test (Harris 1973): first the longest step
+        // that keeps every row within the feasibility tolerance, then, among
+        // the rows that block within it, the one with the largest |a·d| — a
+        // well-conditioned pivot, so the active matrix never goes near
+        // singular on nearly parallel rows. Ties go to the smallest row id
+        // (Bland's rule, when it is on, needs a fixed order).
+        let mut cand: Vec<(usize, f64, f64)> = Vec::new(); // (row, a·d, slack)
+        let mut t_max = f64::INFINITY;
+        for (id, r) in rows.iter().enumerate() {
+            if in_active[id] {
+                continue;
+            }
+            let ad = row_dot(r, &d);
+            let an = r
+                .g_up
+                .iter()
+                .chain(if r.down.is_some() { r.g_down.iter() } else { [].iter() })
+                .fold(0.0f64, |m, v| m.max(v.abs()));
+            if ad < -STEP_EPS * dnorm * an.max(1.0) {
+                let slack = (row_dot(r, &x) - r.rhs).max(0.0);
+                t_max = t_max.min((slack + FEASIBILITY_TOL_M) / -ad);
+                cand.push((id, ad, slack));
+            }
+        }
+        let mut enter: Option<(usize, f64, f64)> = None; // (row, t, |a·d|)
+        for &(id, ad, slack) in &cand {
+            let t = slack / -ad;
+            if t > t_max {
+                continue;
+            }
+            let better = match enter {
+                None => true,
+                Some((eid, _, ead)) => {
+                    if bland {
+                        id < eid
+                    } else {
+                        -ad > ead || (-ad == ead && id < eid)
+                    }
+                }
+            };
+            if better {
+                enter = Some((id, t, -ad));
+            }
+        }
+        let enter = enter.map(|(id, t, _)| (id, t));
+        let tie = 1e-15 * (1.0 + x.iter().fold(0.0f64, |m, v| m.max(v.abs())));
+        let Some((s, t)) = enter else {
+            // Unbounded direction: cannot happen with rows that pin every
+            // item; stop at the feasible point.
+            break;
+        };
+        for (xi, di) in x.iter_mut().zip(&d) {
+            *xi += t * di;
+        }
+        // Row at position p changes from rows[active[p]] to rows[s].
+        let mut v = row_vec(&rows[s]);
+        v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
+        if !upd.push(&base, p, v) {
+            break;
+        }
+        in_active[active[p]] = false;
+        in_active[s] = true;
+        active[p] = s;
+        pivots += 1;
+        degenerate = if t <= tie { degenerate + 1 } else { 0 };
+        lam = upd.apply_t(base.solve_t(&cvec));
+    }
+    let xs = (0..n).map(|j| [x[3 * j], x[3 * j + 1], x[3 * j + 2]]).collect();
+    Ok(PileSolution { x: xs, active: active.into_iter().zip(lam).collect(), pivots, optimal })
+}
+
+/// The cold start: each item on its own rows with the items below fixed.
+fn cold_start<'a>(c: &[[f64; 3]], rows: &'a [PileRow]) -> Result<(TriBase<'a>, Vec<f64>), PileLpError> {
+    let n = c.len();
+    let mut own: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (id, r) in rows.iter().enumerate() {
+        if r.up < n {
+            own[r.up].push(id);
+        }
+    }
+    let mut x = vec![0.0; 3 * n];
+    let mut w0 = vec![0usize; 3 * n];
+    let mut inv = Vec::with_capacity(n);
+    let mut buf: Vec<Row3> = Vec::new();
+    for j in 0..n {
+        buf.clear();
+        for &id in &own[j] {
+            let r = &rows[id];
+            let mut q = r.rhs;
+            if let Some(d) = r.down {
+                q -= dot3(r.g_down, [x[3 * d], x[3 * d + 1], x[3 * d + 2]]);
+            }
+            buf.push((r.g_up, q));
+        }
+        let s = solve_lp3(c[j], &buf).map_err(|_| PileLpError::Start(j))?;
+        x[3 * j..3 * j + 3].copy_from_slice(&s.x);
+        let g: [[f64; 3]; 3] = core::array::from_fn(|k| rows[own[j][s.basis[k]]].g_up);
+        inv.push(invert3(g).ok_or(PileLpError::Start(j))?);
+        for k in 0..3 {
+            w0[3 * j + k] = own[j][s.basis[k]];
+        }
+    }
+    let mut below_of = vec![Vec::new(); n];
+    for (p, &id) in w0.iter().enumerate() {
+        if let Some(d) = rows[id].down {
+            below_of[d].push(p);
+        }
+    }
+    Ok((TriBase { rows, w0, inv, below_of }, x))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Plane rows for a flat card model: item j's bottom plane
+    /// `y = a x + b z + e` (about the origin), top = bottom + t.
+    fn table_rows(j: usize, corners: &[[f64; 2]]) -> Vec<PileRow> {
+        corners
+            .iter()
+            .map(|c| PileRow { up: j, down: None, g_up: [c[0], c[1], 1.0], g_down: [0.0; 3], rhs: 0.0 })
+            .collect()
+    }
+
+    #[test]
+    fn staircase_tips_onto_the_table() {
+        // Three unit-wide "cards" (1D in x, depth 1 in z) stepped 0.6: the
+        // top two overhang the first. Thickness 0.01.
+        let t = 0.01;
+        let w = 0.5;
+        let xs = [0.0, 0.6, 1.2];
+        let mut rows = Vec::new();
+        for (j, &x0) in xs.iter().enumerate() {
+            let corners = [[x0 - w, -0.5], [x0 + w, -0.5], [x0 + w, 0.5], [x0 - w, 0.5]];
+            rows.extend(table_rows(j, &corners));
+            if j > 0 {
+                // On card j-1 over their overlap [x0 - w, xs[j-1] + w].
+                let (lo, hi) = (x0 - w, xs[j - 1] + w);
+                for &(px, pz) in &[(lo, -0.5), (hi, -0.5), (hi, 0.5), (lo, 0.5)] {
+                    rows.push(PileRow {
+                        up: j,
+                        down: Some(j - 1),
+                        g_up: [px, pz, 1.0],
+                        g_down: [-px, -pz, -1.0],
+                        rhs: t,
+                    });
+                }
+            }
+            // Slope bounds keep the start LP bounded.
+            for (g, rhs) in
+                [([1.0, 0.0, 0.0], -1.0), ([-1.0, 0.0, 0.0], -1.0), ([0.0, 1.0, 0.0], -1.0), ([0.0, -1.0, 0.0], -1.0)]
+            {
+                rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs });
+            }
+        }
+        // Objective: height of each centre, weight 1.
+        let c: Vec<[f64; 3]> = xs.iter().map(|&x0| [x0, 0.0, 1.0]).collect();
+        let s = solve_pile(&c, &rows, 200).unwrap();
+        assert!(s.optimal, "{s:?}");
+        assert!(s.pivots > 0, "the sequential start is not an equilibrium");
+        assert!(s.active.iter().all(|&(_, l)| l >= -1e-12), "{:?}", s.active);
+        // Every row holds, up to the documented slack: Harris's tolerance
+        // plus the anti-degeneracy shift.
+        let flat: Vec<f64> = s.x.iter().flatten().copied().collect();
+        let slack = FEASIBILITY_TOL_M + 2.0 * DEGENERACY_SHIFT_M;
+        for r in &rows {
+            assert!(row_dot(r, &flat) >= r.rhs - slack, "{r:?}");
+        }
+        // Card 2 must now reach the table somewhere: its lowest corner at 0.
+        let low = |j: usize, x0: f64| {
+            let [a, b, e] = s.x[j];
+            [x0 - w, x0 + w].iter().flat_map(|&px| [-0.5, 0.5].map(|pz| a * px + b * pz + e)).fold(f64::MAX, f64::min)
+        };
+        assert!(low(2, xs[2]).abs() < 2e-11, "card 2 lowest {}", low(2, xs[2]));
+        // Sum of vertical forces on the table equals the total weight 3.
+        let table: f64 = s
+            .active
+            .iter()
+            .filter(|&&(id, _)| rows[id].down.is_none() && rows[id].g_up[2] == 1.0)
+            .map(|&(_, l)| l)
+            .sum();
+        assert!((table - 3.0).abs() < 1e-9, "{table}");
+    }
+}
