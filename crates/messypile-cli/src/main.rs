@@ -10,6 +10,7 @@ mod svg;
 use clap::{Parser, Subcommand};
 use messypile::json::{read_scene, write_layout, write_scene};
 use messypile::{layout_pile, Config, Family, Mode, Pile};
+use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -41,6 +42,12 @@ enum Command {
         /// Solver.
         #[arg(long, default_value = "seed")]
         mode: String,
+        /// Scene family of the built-in pile.
+        #[arg(long, default_value = "deal")]
+        family: String,
+        /// Draw every mode side by side (intersecting items outlined in red).
+        #[arg(long)]
+        compare: bool,
         /// Cards to deal.
         #[arg(long, default_value_t = 52)]
         count: usize,
@@ -171,30 +178,54 @@ fn run(cli: Cli) -> Result<String, Failure> {
             }
             Ok(write_scene(&family.generate(count, seed)))
         }
-        Command::Demo { mode, count, seed, out } => {
+        Command::Demo { mode, family, compare, count, seed, out } => {
             let mode = parse_mode(&mode)?;
-            let pile = Pile::new(Family::Deal.generate(count, seed))?;
-            let start = Instant::now();
-            let result = layout_pile(&pile, &Config::with_mode(mode));
-            let elapsed = start.elapsed();
-            let poses: Vec<_> = result.poses().collect();
-            let height = pile
-                .items()
+            let family = parse_family(&family)?;
+            if count > 10_000 {
+                return Err(Failure::Input(format!("option --count: {count} is more than the demo's limit of 10000")));
+            }
+            let pile = Pile::new(family.generate(count, seed))?;
+            let modes = if compare { Mode::ALL.to_vec() } else { vec![mode] };
+            let mut summary = String::new();
+            let mut panels = Vec::new();
+            for m in modes {
+                let start = Instant::now();
+                let result = layout_pile(&pile, &Config::with_mode(m));
+                let elapsed = start.elapsed();
+                let poses: Vec<_> = result.poses().collect();
+                let height = pile
+                    .items()
+                    .iter()
+                    .zip(&poses)
+                    .flat_map(|(i, p)| i.bbox.corners().map(|c| p.transform_point(c).y))
+                    .fold(0.0f64, f64::max);
+                let max_tilt = poses.iter().map(|p| p.tilt().to_degrees()).fold(0.0f64, f64::max);
+                let measures = messypile::check::measure(pile.items(), &poses);
+                let highlight: Vec<bool> = measures.items.iter().map(|i| i.penetration > 1e-6).collect();
+                let _ = write!(
+                    summary,
+                    "mode: {m}\nitems: {count}\npile height: {:.3} mm\nmax tilt: {:.2} deg\nmax penetration: {:.3} um\nlayout time: {:.3} ms\n",
+                    height * 1000.0,
+                    max_tilt,
+                    measures.max_penetration * 1e6,
+                    elapsed.as_secs_f64() * 1000.0,
+                );
+                let title = format!("{count} items, family {family} (seed {seed}), mode {m}");
+                panels.push((title, poses, highlight));
+            }
+            let pictures: Vec<svg::Picture<'_>> = panels
                 .iter()
-                .zip(&poses)
-                .flat_map(|(i, p)| i.bbox.corners().map(|c| p.transform_point(c).y))
-                .fold(0.0f64, f64::max);
-            let max_tilt = poses.iter().map(|p| p.tilt().to_degrees()).fold(0.0f64, f64::max);
-            let title = format!("messypile demo: {count} cards dealt (seed {seed}), mode {mode}");
-            let picture = svg::render(&[svg::Picture { title, items: pile.items(), poses: &poses, highlight: &[] }]);
-            std::fs::write(&out, picture).map_err(|e| Failure::Io(format!("writing {}: {e}", out.display())))?;
-            Ok(format!(
-                "items: {count}\nmode: {mode}\npile height: {:.3} mm\nmax tilt: {:.2} deg\nlayout time: {:.3} ms\npicture: {}\n",
-                height * 1000.0,
-                max_tilt,
-                elapsed.as_secs_f64() * 1000.0,
-                out.display()
-            ))
+                .map(|(title, poses, highlight)| svg::Picture {
+                    title: title.clone(),
+                    items: pile.items(),
+                    poses,
+                    highlight,
+                })
+                .collect();
+            std::fs::write(&out, svg::render(&pictures))
+                .map_err(|e| Failure::Io(format!("writing {}: {e}", out.display())))?;
+            let _ = writeln!(summary, "picture: {}", out.display());
+            Ok(summary)
         }
         Command::Check { json, friction, file } => {
             if !(friction.is_finite() && friction >= 0.0) {

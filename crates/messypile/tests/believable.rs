@@ -1,0 +1,168 @@
+//! Mode `believable`: the seed's documented failures, each a named
+//! regression that `seed` fails and `believable` passes; the exact
+//! three-variable LP against the seed's descent; invariants on random piles;
+//! the exact hash of a corpus.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use messypile::check::{measure, CONTACT_TOLERANCE_M};
+use messypile::equilibrium::{equilibrium, EquilibriumParams};
+use messypile::layout::seed_support_hull;
+use messypile::simplex::solve_lp3;
+use messypile::{layout, poker_card_box, Box3, Config, Family, Item, Mode, Pose2, Pose3, Support};
+use proptest::prelude::*;
+
+struct Verdict {
+    penetration: f64,
+    floating: usize,
+    unbalanced: usize,
+}
+
+fn verdict(items: &[Item], mode: Mode) -> Verdict {
+    let out = layout(items.to_vec(), &Config::with_mode(mode)).unwrap();
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(items, &poses);
+    let e = equilibrium(items, &poses, EquilibriumParams::default());
+    Verdict { penetration: m.max_penetration, floating: m.floating, unbalanced: e.not_in_equilibrium.len() }
+}
+
+fn card(id: &str, x: f64, z: f64, yaw: f64) -> Item {
+    Item::new(id, Pose2::new(x, z, yaw), poker_card_box())
+}
+
+fn assert_believable(items: &[Item]) {
+    let b = verdict(items, Mode::Believable);
+    assert!(b.penetration <= 1e-6, "penetration {}", b.penetration);
+    assert_eq!(b.floating, 0);
+    assert_eq!(b.unbalanced, 0);
+}
+
+#[test]
+fn overhanging_staircase_tips_in_believable_stands_in_seed() {
+    // Seven cards stepped 10 mm: the seed's centre-of-mass heuristic keeps
+    // every card's effective centre over the card below, so it lays them
+    // all flat; but cards 1–6 together have their centre of mass at 35 mm,
+    // past card 0's edge at 31.5 mm, and the stack must tip onto the table.
+    let items: Vec<Item> = (0..7).map(|k| card(&format!("s{k}"), 0.01 * k as f64, 0.0, 0.0)).collect();
+    let s = verdict(&items, Mode::Seed);
+    assert_eq!(s.unbalanced, 6, "the seed's staircase should not stand");
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    assert!(out.items[6].pose.tilt() > 0.01, "the top card tips onto the table");
+    assert_believable(&items);
+}
+
+#[test]
+fn tile_leaning_on_a_tiles_side() {
+    // Two 40 × 6 × 30 mm tiles, the second dropped 30 mm along the first:
+    // it rests on the first's top edge and the table.
+    let tile = |id: &str, x: f64| Item::new(id, Pose2::new(x, 0.0, 0.0), Box3::from_size(0.04, 0.006, 0.03));
+    let items = vec![tile("a", 0.0), tile("b", 0.03)];
+    let s = verdict(&items, Mode::Seed);
+    assert!(s.unbalanced > 0 || s.penetration > 1e-6, "seed passed");
+    assert_believable(&items);
+}
+
+#[test]
+fn card_on_a_tilted_card_three_card_deal_trial_8() {
+    // Raw numbers of a failure found by search: c1 leans off c0, c2 lands
+    // across both; the seed leaves one card out of equilibrium.
+    let items = vec![
+        card("c0", 0.0027068433729686148, -0.002284120049762625, 0.9324806719921743),
+        card("c1", 0.044025717518892074, -0.02792212336275464, -0.8533779388138578),
+        card("c2", 0.002844011681351434, 0.020838327973395618, 0.73059625105856),
+    ];
+    assert!(verdict(&items, Mode::Seed).unbalanced > 0);
+    assert_believable(&items);
+}
+
+#[test]
+fn three_card_deal_trial_21_seed_leaves_two_unbalanced() {
+    let items = vec![
+        card("c0", -0.03232869522543784, 0.003729398876676983, 2.2761905350365863),
+        card("c1", 0.011235762263781993, -0.006069076941183395, -2.3938104728151863),
+        card("c2", 0.0010481019203130507, 0.039304511139183415, 1.6674213226229018),
+    ];
+    assert_eq!(verdict(&items, Mode::Seed).unbalanced, 2);
+    assert_believable(&items);
+}
+
+fn family() -> impl Strategy<Value = Family> {
+    prop::sample::select(Family::ALL.to_vec())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    /// The exact LP agrees with the seed's QuickHull descent on the seed's
+    /// own candidate sets: the same least height at the centre, up to the
+    /// descent's 1 µm "above" tolerance.
+    #[test]
+    fn lp_support_plane_agrees_with_the_seed_descent(f in family(), n in 2usize..30, seed in 0u64..1_000_000) {
+        let items = f.generate(n, seed);
+        let out = layout(items.clone(), &Config::with_mode(Mode::Seed)).unwrap();
+        let poses: Vec<Pose3> = out.poses().collect();
+        for (i, r) in out.items.iter().enumerate() {
+            let Some(h) = seed_support_hull(&items, &poses, i) else { continue };
+            let c = r.center_of_mass;
+            // Plane y = a (x - cx) + b (z - cz) + e above every point; least e.
+            let rows: Vec<([f64; 3], f64)> = h.points().iter().map(|p| ([p.x - c.x, p.z - c.z, 1.0], p.y)).collect();
+            let lp = solve_lp3([0.0, 0.0, 1.0], &rows).unwrap();
+            let seed_h = match r.search.unwrap().support {
+                Support::Table => 0.0,
+                Support::Plane { plane, .. } => plane.height_at(c),
+            };
+            let lp_h = lp.x[2];
+            prop_assert!(lp_h >= seed_h - 2e-6, "item {}: LP {} below the seed's {}", i, lp_h, seed_h);
+            prop_assert!(lp_h <= seed_h + 1e-12 + 2e-6, "item {}: LP {} above the seed's {}", i, lp_h, seed_h);
+        }
+    }
+
+    /// Small random card piles: nothing intersects, nothing floats.
+    #[test]
+    fn believable_card_piles_neither_intersect_nor_float(n in 2usize..9, seed in 0u64..1_000_000, fam in prop::sample::select(vec![Family::Deal, Family::Scatter, Family::Stack, Family::Fan])) {
+        let items = fam.generate(n, seed);
+        let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+        let poses: Vec<Pose3> = out.poses().collect();
+        let m = measure(&items, &poses);
+        prop_assert!(m.max_penetration <= 1e-6, "penetration {}", m.max_penetration);
+        prop_assert!(m.below_table <= 1e-6, "below table {}", m.below_table);
+        prop_assert!(m.max_drop <= CONTACT_TOLERANCE_M, "drop {}", m.max_drop);
+        for p in &poses {
+            prop_assert!(p.is_finite() && p.rotation.unit_error().abs() < 1e-12);
+        }
+    }
+}
+
+/// FNV-1a over the bits of every pose of a fixed corpus: the layouts are
+/// bit-identical run to run (and, being plain IEEE arithmetic with `libm`,
+/// across targets). A change of this number is a change of behaviour.
+fn corpus_hash(mode: Mode) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for f in Family::ALL {
+        for (n, seed) in [(2, 1), (7, 2), (20, 3)] {
+            let out = layout(f.generate(n, seed), &Config::with_mode(mode)).unwrap();
+            for p in out.poses() {
+                for v in p.position.to_array().into_iter().chain(p.rotation.to_array()) {
+                    for b in v.to_bits().to_le_bytes() {
+                        h ^= u64::from(b);
+                        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+                    }
+                }
+            }
+        }
+    }
+    h
+}
+
+#[test]
+fn corpus_hash_is_stable() {
+    let seed = corpus_hash(Mode::Seed);
+    let believable = corpus_hash(Mode::Believable);
+    assert_eq!(seed, corpus_hash(Mode::Seed), "seed is not deterministic run to run");
+    assert_eq!(believable, corpus_hash(Mode::Believable), "believable is not deterministic run to run");
+    assert_eq!(seed, SEED_CORPUS_HASH, "seed layouts changed: {seed:#018x}");
+    assert_eq!(believable, BELIEVABLE_CORPUS_HASH, "believable layouts changed: {believable:#018x}");
+}
+
+const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x517c_38e1_246a_472e;
