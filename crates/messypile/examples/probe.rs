@@ -1,5 +1,7 @@
-//! Prints the believable solver's diagnostics for one scene family.
-use messypile::{layout, Config, Family, Mode};
+//! Prints the believable solver's diagnostics for one scene family:
+//! `cargo run --release --example probe -- FAMILY COUNT SEED`.
+use messypile::check::measure;
+use messypile::{layout, Config, Family, Mode, Pose3};
 use std::time::Instant;
 
 fn main() {
@@ -9,6 +11,19 @@ fn main() {
     let seed: u64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(3);
     let items = family.generate(n, seed);
     let t = Instant::now();
-    let out = layout(items, &Config::with_mode(Mode::Believable)).unwrap_or_else(|e| panic!("{e}"));
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap_or_else(|e| panic!("{e}"));
     println!("{family} n={n} seed={seed}: {:?} in {:.3} ms", out.report, t.elapsed().as_secs_f64() * 1e3);
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    for (i, im) in m.items.iter().enumerate() {
+        if im.drop > 1e-6 || im.penetration > 1e-6 {
+            println!(
+                "  item {i} {}: drop {:.3e} penetration {:.3e} tilt {:.1}°",
+                items[i].id,
+                im.drop,
+                im.penetration,
+                im.tilt.to_degrees()
+            );
+        }
+    }
 }

@@ -59,11 +59,18 @@ pub const FACE_MIN_NORMAL_Y: f64 = 0.2;
 /// of the base length (the exact final pass removes what is left).
 pub const CONVERGED_STEP: f64 = 1e-7;
 
-/// Initial trust region on each slope, per round (dimensionless, ≈ rad).
-pub const INITIAL_TRUST_REGION: f64 = 0.6;
+/// Largest trust region on each slope (dimensionless, ≈ rad).
+pub const MAX_TRUST_REGION: f64 = 0.6;
+
+/// Initial trust region on each slope (dimensionless, ≈ rad). Small: the
+/// flat LP of the first round is blind to the cost of tilting (to first
+/// order a card tilting about its centre of mass does not raise it), so a
+/// large first step picks steep tilts at random; later rounds see the real
+/// cost and widen the region where steps run into it.
+pub const INITIAL_TRUST_REGION: f64 = 0.1;
 
 /// Pivot budget of one LP solve, per item.
-pub const PIVOTS_PER_ITEM: u32 = 40;
+pub const PIVOTS_PER_ITEM: u32 = 200;
 
 /// An item's height may rise by at most this many times its diagonal in one
 /// round (dimensionless).
@@ -95,6 +102,9 @@ pub struct BelievableReport {
     pub max_lift: f64,
     /// Rows in the last round's LP (after pruning).
     pub rows: usize,
+    /// The largest distance the settling pass lowered an item that the
+    /// linearisation had left hanging, metres (0 for a converged pile).
+    pub max_settle: f64,
 }
 
 /// The parameters θ = (a, b, e) of one item.
@@ -359,11 +369,11 @@ fn build_rows(
         // to rise by more than a few of its own sizes plus what the items
         // below it can rise (without a bound a steep face's linearisation
         // can throw an item far up).
-        // From the flat start an item may have to climb over everything
-        // placed before it; afterwards steps are local.
-        let own = HEIGHT_STEP_SIZES * item.bbox.size().length();
-        reach_sum += own;
-        let reach = if first { reach_sum } else { own };
+        // An item may have to climb over everything placed before it (and
+        // follow them when they rise): the bound grows along the order.
+        reach_sum += HEIGHT_STEP_SIZES * item.bbox.size().length();
+        let reach = reach_sum;
+        let _ = first;
         for (slot, (g, bound)) in [
             ([1.0, 0.0, 0.0], trust[j]),
             ([-1.0, 0.0, 0.0], trust[j]),
@@ -562,11 +572,11 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let n = items.len();
     let mut th: Vec<Theta> = vec![[0.0; 3]; n];
     let mut trust = vec![INITIAL_TRUST_REGION; n];
-    let mut last_delta: Vec<Theta> = vec![[0.0; 3]; n];
     let mut rows = Vec::new();
     let mut kinds = Vec::new();
     let mut report = BelievableReport { optimal: true, ..BelievableReport::default() };
     let mut forces = Vec::new();
+    let mut current_merit = f64::INFINITY;
     let mut best: Snapshot = (f64::INFINITY, Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut prev_active: Vec<RowKind> = Vec::new();
     let mut prev_up: Vec<usize> = Vec::new();
@@ -584,34 +594,47 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         report.optimal = round.optimal;
         report.rows = rows.len();
         forces = round.forces;
+        // Trust-region SLP with a merit function (Fletcher 1982, in
+        // spirit): the candidate is accepted only if it lowers potential
+        // energy plus a penalty on exact penetration; otherwise the trust
+        // regions shrink and the round is solved again from the same poses.
+        // Round 0 (from the flat start, which is itself infeasible) is
+        // always accepted.
+        let mut cand = th.clone();
         let mut biggest = 0.0f64;
         for j in 0..n {
             let d = round.delta[j];
             for k in 0..3 {
-                th[j][k] += d[k];
+                cand[j][k] += d[k];
             }
             biggest = biggest.max(d[0].abs()).max(d[1].abs()).max(d[2].abs());
-            // Shrink the trust region of a slope that reverses (the
-            // linearisation overshot); grow it back while steps run into it.
-            let reversed = (0..2).any(|k| d[k] * last_delta[j][k] < 0.0 && d[k].abs() > 1e-7);
-            let at_bound = (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]);
-            if reversed {
-                trust[j] = (trust[j] * 0.5).max(1e-4);
-            } else if at_bound {
-                trust[j] = (trust[j] * 2.0).min(INITIAL_TRUST_REGION);
+        }
+        let cand_merit = if round.optimal { merit(items, &cand) } else { f64::INFINITY };
+        let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).sum::<f64>();
+        if iter == 0 || cand_merit <= current_merit + slack {
+            for j in 0..n {
+                let d = round.delta[j];
+                // Grow a trust region its step ran into.
+                if (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
+                    trust[j] = (trust[j] * 2.0).min(MAX_TRUST_REGION);
+                }
             }
-            last_delta[j] = d;
-        }
-        // Keep the best state seen (least exact penetration; a later one on
-        // ties): sequential LP on a nonsmooth problem is not monotone, and a
-        // round whose LP failed or wandered must not be the answer.
-        let merit = if round.optimal { exact_violation(items, &th) } else { f64::INFINITY };
-        if merit <= best.0 {
-            best = (merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
-        }
-        if iter > 0 && biggest < CONVERGED_STEP {
-            report.converged = true;
-            break;
+            th = cand;
+            current_merit = cand_merit;
+            best = (current_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
+            if iter > 0 && round.optimal && biggest < CONVERGED_STEP {
+                report.converged = true;
+                break;
+            }
+        } else {
+            for t in &mut trust {
+                *t *= 0.25;
+            }
+            if trust.iter().all(|&t| t < MIN_TRUST_REGION) {
+                // Nothing better within a hair of here: a local optimum.
+                report.converged = round.optimal;
+                break;
+            }
         }
     }
     if best.0.is_finite() {
@@ -619,6 +642,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     }
     let mut poses: Vec<Pose3> = items.iter().zip(&th).map(|(it, &t)| pose_of(it, t)).collect();
     report.max_lift = lift_clear(items, &mut poses);
+    report.max_settle = settle_down(items, &mut poses);
     // Forces per item, from the last round's multipliers.
     let mut per: Vec<Vec<ContactForce>> = vec![Vec::new(); n];
     for (id, l) in forces {
@@ -642,16 +666,72 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     (poses, per, report)
 }
 
-/// The largest exact penetration between any two items or into the table at
-/// `th`, metres (separating axes on pairs with overlapping bounds).
-fn exact_violation(items: &[Item], th: &[Theta]) -> f64 {
-    let boxes: Vec<Obb> = items.iter().zip(th).map(|(it, &t)| Obb::new(it, pose_of(it, t))).collect();
-    let mut worst = boxes.iter().map(|b| -b.lowest()).fold(0.0f64, f64::max);
-    for (i, j) in overlapping_pairs(&boxes, 0.0) {
-        worst = worst.max(-separation(&boxes[i], &boxes[j]).0);
-    }
-    worst
+/// The merit of a state: potential energy (Σ mass × height of the centre of
+/// mass) plus [`PENETRATION_PENALTY`] × Σ mass × exact penetration (into
+/// other items or the table).
+fn merit(items: &[Item], th: &[Theta]) -> f64 {
+    let poses: Vec<Pose3> = items.iter().zip(th).map(|(it, &t)| pose_of(it, t)).collect();
+    let m = crate::check::measure(items, &poses);
+    items
+        .iter()
+        .zip(&poses)
+        .zip(&m.items)
+        .map(|((it, p), im)| {
+            it.mass * (p.transform_point(it.bbox.center()).y + PENETRATION_PENALTY * (im.penetration + im.below_table))
+        })
+        .sum()
 }
+
+/// Weight of exact penetration against height in the merit function
+/// (dimensionless): a micrometre of overlap costs like 0.1 mm of height.
+pub const PENETRATION_PENALTY: f64 = 100.0;
+
+/// A round is accepted when it raises the merit by at most this, metres of
+/// height per unit mass (10 µm): linearisation leaves sub-micrometre
+/// overlaps the exact pass removes, and a strict decrease would reject the
+/// very steps that converge.
+pub const ACCEPT_SLACK_M: f64 = 1e-5;
+
+/// The SLP stops when every trust region has shrunk below this (rad).
+pub const MIN_TRUST_REGION: f64 = 1e-6;
+
+/// The settling pass: each item, in placement order, moves straight down
+/// by its exact drop distance ([`crate::check::drop_onto`] against every
+/// box below, and the table), so nothing is left floating. Moving down, it
+/// touches first and intersects nothing. Returns the largest move.
+fn settle_down(items: &[Item], poses: &mut [Pose3]) -> f64 {
+    let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
+    let mut largest = 0.0f64;
+    for j in 0..items.len() {
+        let mut drop = boxes[j].lowest().max(0.0);
+        if drop <= SETTLE_TOLERANCE_M {
+            continue;
+        }
+        let (lo_j, hi_j) = boxes[j].aabb();
+        for (i, bi) in boxes.iter().enumerate() {
+            if i == j {
+                continue;
+            }
+            let (lo_i, hi_i) = bi.aabb();
+            if lo_i.x > hi_j.x || lo_j.x > hi_i.x || lo_i.z > hi_j.z || lo_j.z > hi_i.z || lo_i.y > hi_j.y {
+                continue;
+            }
+            if let Some(t) = crate::check::drop_onto(&boxes[j], bi) {
+                drop = drop.min(t);
+            }
+        }
+        if drop > SETTLE_TOLERANCE_M {
+            poses[j].position.y -= drop;
+            boxes[j] = Obb::new(&items[j], poses[j]);
+            largest = largest.max(drop);
+        }
+    }
+    largest
+}
+
+/// Drops smaller than this are left alone by the settling pass, metres: a
+/// tenth of the base length, far under the 1 µm "floating" threshold.
+pub const SETTLE_TOLERANCE_M: f64 = 1e-7;
 
 /// The exact pass: each item, in placement order, is lifted along its
 /// normal until it intersects neither the table nor any earlier item.

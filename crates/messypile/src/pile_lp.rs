@@ -74,6 +74,9 @@ const STEP_EPS: f64 = 1e-12;
 /// Rows may be violated by this much within a step (Harris's tolerance),
 /// metres: far below anything measurable, far above rounding.
 pub const FEASIBILITY_TOL_M: f64 = 1e-11;
+/// A warm start may violate rows by at most this (metres, and radians for
+/// bounds); those rows are relaxed to it, the rest is the cold start's job.
+pub const WARM_START_TOL_M: f64 = 1e-7;
 /// Size of the anti-degeneracy shift of the right-hand sides, metres.
 pub const DEGENERACY_SHIFT_M: f64 = 1e-12;
 /// Degenerate pivots in a row before Bland's rule takes over.
@@ -441,7 +444,12 @@ pub fn solve_pile_from(
         let lu = DenseBase::factor(a, n3)?;
         let rhs: Vec<f64> = w.iter().map(|&id| perturbed[id].rhs).collect();
         let x = lu.solve(&rhs);
-        x.iter().all(|v| v.is_finite()).then_some((w.to_vec(), lu, x))
+        // Only a point the other rows (nearly) accept is a warm start: the
+        // active set of a nearby LP puts it within rounding of feasible; a
+        // far-off one means the rows changed, and relaxing them to it would
+        // throw away real constraints (the trust region among them).
+        let worst = perturbed.iter().map(|r| r.rhs - row_dot(r, &x)).fold(0.0f64, f64::max);
+        (x.iter().all(|v| v.is_finite()) && worst <= WARM_START_TOL_M).then_some((w.to_vec(), lu, x))
     });
     let (base, mut x, w0) = match warm {
         Some((w, lu, x)) => {
@@ -460,7 +468,7 @@ pub fn solve_pile_from(
         }
     };
     let rows = &perturbed[..];
-    let base = match base {
+    let mut base = match base {
         Base::Tri(t) => Base::Tri(TriBase { rows, ..t }),
         d => d,
     };
@@ -478,10 +486,27 @@ pub fn solve_pile_from(
     let mut optimal = false;
     let mut lam = upd.apply_t(base.solve_t(&cvec));
     // The Woodbury correction grows by one per exchange and each solve costs
-    // O(N·k): past this many exchanges the search stops at the feasible
-    // point it has (reported as not optimal), so work stays bounded.
-    let max_updates = 6 * n + 64;
-    while pivots < max_pivots && upd.len() < max_updates {
+    // O(N·k): after this many exchanges the active matrix is factorised
+    // afresh (dense LU, O(N³)) and the correction starts empty again.
+    let refactor_at = 3 * n + 32;
+    while pivots < max_pivots {
+        if upd.len() >= refactor_at {
+            let n3 = 3 * n;
+            let mut a = vec![0.0; n3 * n3];
+            for (p, &id) in active.iter().enumerate() {
+                for (i, v) in row_vec(&rows[id]) {
+                    a[p * n3 + i] += v;
+                }
+            }
+            match DenseBase::factor(a, n3) {
+                Some(lu) => {
+                    base = Base::Dense(lu);
+                    upd = Updates::new();
+                    lam = base.solve_t(&cvec);
+                }
+                None => break,
+            }
+        }
         // Leaving row: the most negative force (Bland: the first negative).
         // Once a run of degenerate pivots is seen, Bland's rule stays on for
         // the rest of the solve: with it the method cannot cycle.
