@@ -105,7 +105,55 @@ struct TriBase<'a> {
     below_of: Vec<Vec<usize>>,
 }
 
-impl TriBase<'_> {
+impl<'a> TriBase<'a> {
+    /// A block-triangular base from an active set in which every item has
+    /// exactly three rows of its own; returns it and the active set
+    /// reordered so that positions `3j..3j + 3` are item `j`'s.
+    fn from_active(rows: &'a [PileRow], active: &[usize], n: usize) -> Option<(Self, Vec<usize>)> {
+        let mut own: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for &id in active {
+            own[rows[id].up].push(id);
+        }
+        if own.iter().any(|o| o.len() != 3) {
+            return None;
+        }
+        let w0: Vec<usize> = own.iter().flatten().copied().collect();
+        let mut inv = Vec::with_capacity(n);
+        for o in &own {
+            inv.push(invert3([rows[o[0]].g_up, rows[o[1]].g_up, rows[o[2]].g_up])?);
+        }
+        let mut below_of = vec![Vec::new(); n];
+        for (p, &id) in w0.iter().enumerate() {
+            if let Some(d) = rows[id].down {
+                below_of[d].push(p);
+            }
+        }
+        Some((Self { rows, w0: w0.clone(), inv, below_of }, w0))
+    }
+
+    /// Replaces the row at position `p` by row `s` of the same item, if the
+    /// item's block stays invertible.
+    fn replace_own(&mut self, p: usize, s: usize) -> bool {
+        let j = p / 3;
+        if self.rows[s].up != j {
+            return false;
+        }
+        let mut g =
+            [self.rows[self.w0[3 * j]].g_up, self.rows[self.w0[3 * j + 1]].g_up, self.rows[self.w0[3 * j + 2]].g_up];
+        g[p - 3 * j] = self.rows[s].g_up;
+        let Some(inv) = invert3(g) else { return false };
+        if let Some(d) = self.rows[self.w0[p]].down {
+            self.below_of[d].retain(|&q| q != p);
+        }
+        if let Some(d) = self.rows[s].down {
+            self.below_of[d].push(p);
+            self.below_of[d].sort_unstable();
+        }
+        self.w0[p] = s;
+        self.inv[j] = inv;
+        true
+    }
+
     /// Solves `B₀ y = r` (forward, items in placement order).
     fn solve(&self, r: &[f64]) -> Vec<f64> {
         let n = self.inv.len();
@@ -266,6 +314,13 @@ impl Base<'_> {
         match self {
             Self::Tri(t) => t.solve_t(c),
             Self::Dense(d) => d.solve_t(c),
+        }
+    }
+
+    fn replace_own(&mut self, p: usize, s: usize) -> bool {
+        match self {
+            Self::Tri(t) => t.replace_own(p, s),
+            Self::Dense(_) => false,
         }
     }
 }
@@ -434,24 +489,37 @@ pub fn solve_pile_from(
         .collect();
     let n = c.len();
     let warm = start.filter(|w| w.len() == 3 * n && w.iter().all(|&id| id < rows.len())).and_then(|w| {
-        let n3 = 3 * n;
-        let mut a = vec![0.0; n3 * n3];
-        for (p, &id) in w.iter().enumerate() {
-            for (i, v) in row_vec(&perturbed[id]) {
-                a[p * n3 + i] += v;
+        // Block-triangular when every item has three rows of its own (the
+        // usual case): O(N). Otherwise a dense LU, O(N³).
+        let (order, lu, x) = match TriBase::from_active(&perturbed, w, n) {
+            Some((tri, order)) => {
+                let rhs: Vec<f64> = order.iter().map(|&id| perturbed[id].rhs).collect();
+                let x = tri.solve(&rhs);
+                (order, None, x)
             }
-        }
-        let lu = DenseBase::factor(a, n3)?;
-        let rhs: Vec<f64> = w.iter().map(|&id| perturbed[id].rhs).collect();
-        let x = lu.solve(&rhs);
+            None => {
+                let n3 = 3 * n;
+                let mut a = vec![0.0; n3 * n3];
+                for (p, &id) in w.iter().enumerate() {
+                    for (i, v) in row_vec(&perturbed[id]) {
+                        a[p * n3 + i] += v;
+                    }
+                }
+                let lu = DenseBase::factor(a, n3)?;
+                let rhs: Vec<f64> = w.iter().map(|&id| perturbed[id].rhs).collect();
+                let x = lu.solve(&rhs);
+                (w.to_vec(), Some(lu), x)
+            }
+        };
         // Only a point the other rows (nearly) accept is a warm start: the
         // active set of a nearby LP puts it within rounding of feasible; a
         // far-off one means the rows changed, and relaxing them to it would
         // throw away real constraints (the trust region among them).
         let worst = perturbed.iter().map(|r| r.rhs - row_dot(r, &x)).fold(0.0f64, f64::max);
-        (x.iter().all(|v| v.is_finite()) && worst <= WARM_START_TOL_M).then_some((w.to_vec(), lu, x))
+        (x.iter().all(|v| v.is_finite()) && worst <= WARM_START_TOL_M).then_some((order, lu, x))
     });
-    let (base, mut x, w0) = match warm {
+    let mut dense = None;
+    let (mut x, w0) = match warm {
         Some((w, lu, x)) => {
             for r in perturbed.iter_mut() {
                 let v = row_dot(r, &x);
@@ -459,18 +527,21 @@ pub fn solve_pile_from(
                     r.rhs = v;
                 }
             }
-            (Base::Dense(lu), x, w)
+            dense = lu;
+            (x, w)
         }
         None => {
             let (tri, x) = cold_start(c, &perturbed)?;
-            let w0 = tri.w0.clone();
-            (Base::Tri(tri), x, w0)
+            (x, tri.w0)
         }
     };
     let rows = &perturbed[..];
-    let mut base = match base {
-        Base::Tri(t) => Base::Tri(TriBase { rows, ..t }),
-        d => d,
+    let mut base = match dense {
+        Some(lu) => Base::Dense(lu),
+        None => match TriBase::from_active(rows, &w0, n) {
+            Some((tri, _)) => Base::Tri(tri),
+            None => return Err(PileLpError::Start(0)),
+        },
     };
     let cvec: Vec<f64> = c.iter().flatten().copied().collect();
     let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
@@ -491,6 +562,15 @@ pub fn solve_pile_from(
     let refactor_at = 3 * n + 32;
     while pivots < max_pivots {
         if upd.len() >= refactor_at {
+            // Each item back to exactly three rows of its own? Then the
+            // active matrix is block-triangular again: O(N), not O(N³).
+            if let Some((tri, order)) = TriBase::from_active(rows, &active, n) {
+                active = order;
+                base = Base::Tri(tri);
+                upd = Updates::new();
+                lam = base.solve_t(&cvec);
+                continue;
+            }
             let n3 = 3 * n;
             let mut a = vec![0.0; n3 * n3];
             for (p, &id) in active.iter().enumerate() {
@@ -598,11 +678,17 @@ pub fn solve_pile_from(
         for (xi, di) in x.iter_mut().zip(&d) {
             *xi += t * di;
         }
-        // Row at position p changes from rows[active[p]] to rows[s].
-        let mut v = row_vec(&rows[s]);
-        v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
-        if !upd.push(&base, p, v) {
-            break;
+        // Row at position p changes from rows[active[p]] to rows[s]. When
+        // an item only swaps one of its own supports for another and no
+        // correction is pending, the start matrix stays block-triangular:
+        // update it in place (O(1)) instead of growing the correction.
+        let swapped = upd.len() == 0 && rows[s].up == rows[active[p]].up && base.replace_own(p, s);
+        if !swapped {
+            let mut v = row_vec(&rows[s]);
+            v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
+            if !upd.push(&base, p, v) {
+                break;
+            }
         }
         in_active[active[p]] = false;
         in_active[s] = true;

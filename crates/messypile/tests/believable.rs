@@ -165,4 +165,4 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-const BELIEVABLE_CORPUS_HASH: u64 = 0xe421_855b_ac5a_7506;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x4cc6_098d_9126_fab9;
