@@ -406,7 +406,9 @@ fn build_rows(
             // rows at the corners of the face cells over their whole
             // overlap (cutting them to the pieces would only add
             // near-duplicate rows, which make the LP degenerate).
-            let touched = uncovered.iter().any(|p| p.intersection(&si).is_some_and(|r| r.area() >= MIN_PIECE_AREA_M2));
+            // Any overlap with what is left counts, however small: a small
+            // item can rest on a sliver of a larger one.
+            let touched = uncovered.iter().any(|p| p.intersection(&si).is_some());
             if touched {
                 pair_points.clear();
                 let sides = fs[i].tilt + fs[j].tilt > SIDE_FACE_TILT_SUM;
@@ -444,7 +446,8 @@ fn build_rows(
                     next.push(*piece);
                 }
             }
-            next.retain(|p| p.area() >= MIN_PIECE_AREA_M2);
+            let min_area = MIN_PIECE_FRACTION * sj.area();
+            next.retain(|p| p.area() >= min_area);
             core::mem::swap(&mut uncovered, &mut next);
         }
     }
@@ -461,9 +464,10 @@ pub const MERGE_DISTANCE_M: f64 = 1e-7;
 /// free of near-duplicate rows. (The exact final pass is the backstop.)
 pub const SIDE_FACE_TILT_SUM: f64 = core::f64::consts::FRAC_PI_4;
 
-/// Uncovered pieces smaller than this are dropped, m² (10 µm × 10 µm): an
-/// item's rigid bottom cannot dip measurably into a hole that small.
-pub const MIN_PIECE_AREA_M2: f64 = 1e-10;
+/// Uncovered pieces smaller than this fraction of the item's own shadow are
+/// dropped: a rigid bottom cannot dip measurably into a hole a millionth of
+/// its size (and the exact final pass is the backstop).
+pub const MIN_PIECE_FRACTION: f64 = 1e-6;
 
 /// Past this many uncovered pieces the bookkeeping stops subtracting (the
 /// rows then stay correct, only more numerous).
@@ -695,6 +699,9 @@ pub const ACCEPT_SLACK_M: f64 = 1e-5;
 /// The SLP stops when every trust region has shrunk below this (rad).
 pub const MIN_TRUST_REGION: f64 = 1e-6;
 
+/// Rounds of lifting along the normal before the straight-up last resort.
+pub const LIFT_ROUNDS: usize = 32;
+
 /// The settling pass: each item, in placement order, moves straight down
 /// by its exact drop distance ([`crate::check::drop_onto`] against every
 /// box below, and the table), so nothing is left floating. Moving down, it
@@ -739,34 +746,45 @@ pub const SETTLE_TOLERANCE_M: f64 = 1e-7;
 fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
     let mut max_lift = 0.0f64;
     let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
+    // The earlier boxes that can touch box j (bounds overlap), and how far
+    // the worst of them or the table reaches into it along n.
+    let need_of = |boxes: &[Obb], j: usize, n: Vec3| -> (f64, f64) {
+        let mut need = 0.0f64;
+        let mut top = f64::NEG_INFINITY;
+        let low = boxes[j].lowest();
+        if low < 0.0 {
+            need = need.max(-low / n.y.max(1e-3));
+            top = top.max(0.0);
+        }
+        let (lo_j, hi_j) = boxes[j].aabb();
+        for bi in &boxes[..j] {
+            let (lo_i, hi_i) = bi.aabb();
+            if lo_i.x > hi_j.x
+                || lo_j.x > hi_i.x
+                || lo_i.z > hi_j.z
+                || lo_j.z > hi_i.z
+                || lo_i.y > hi_j.y
+                || lo_j.y > hi_i.y
+            {
+                continue;
+            }
+            let (s, axis) = separation(bi, &boxes[j]);
+            if s < 0.0 {
+                // Moving j by d along n opens the gap on `axis` by d (n·axis).
+                need = need.max(-s / n.dot(axis).max(0.05));
+                top = top.max(hi_i.y);
+            }
+        }
+        (need, top)
+    };
     for j in 0..items.len() {
         let n = poses[j].up();
         let mut total = 0.0;
-        for _round in 0..16 {
-            let mut need = 0.0f64;
-            let low = boxes[j].lowest();
-            if low < 0.0 {
-                need = need.max(-low / n.y.max(1e-3));
-            }
-            let (lo_j, hi_j) = boxes[j].aabb();
-            for i in 0..j {
-                let (lo_i, hi_i) = boxes[i].aabb();
-                if lo_i.x > hi_j.x
-                    || lo_j.x > hi_i.x
-                    || lo_i.z > hi_j.z
-                    || lo_j.z > hi_i.z
-                    || lo_i.y > hi_j.y
-                    || lo_j.y > hi_i.y
-                {
-                    continue;
-                }
-                let (s, axis) = separation(&boxes[i], &boxes[j]);
-                if s < 0.0 {
-                    // Moving j by d along n opens the gap on `axis` by d (n·axis).
-                    need = need.max(-s / n.dot(axis).max(0.05));
-                }
-            }
+        let mut clear = false;
+        for _round in 0..LIFT_ROUNDS {
+            let (need, _) = need_of(&boxes, j, n);
             if !(need > 0.0) {
+                clear = true;
                 break;
             }
             // A hair more than needed, so the separation is ≥ 0 after rounding.
@@ -774,6 +792,18 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
             poses[j].position += n * d;
             boxes[j] = Obb::new(&items[j], poses[j]);
             total += d;
+        }
+        if !clear {
+            // The last resort, always enough: straight up until the box is
+            // above everything it still meets. The settling pass then lowers
+            // it exactly onto the first thing below.
+            let (need, top) = need_of(&boxes, j, n);
+            if need > 0.0 && top.is_finite() {
+                let d = (top - boxes[j].lowest()).max(0.0) * (1.0 + 1e-9) + 1e-12;
+                poses[j].position.y += d;
+                boxes[j] = Obb::new(&items[j], poses[j]);
+                total += d;
+            }
         }
         max_lift = max_lift.max(total);
     }

@@ -165,4 +165,27 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-const BELIEVABLE_CORPUS_HASH: u64 = 0x4cc6_098d_9126_fab9;
+const BELIEVABLE_CORPUS_HASH: u64 = 0xe9fc_ecb4_fca8_7d4a;
+
+/// Found by `fuzz/layout_items` (crash-8fd987af): a 0.1 mm item dropped on a
+/// sliver of a 4 mm tile's corner got no support rows (its overlap was below
+/// an area threshold) and the lift along its normal left 6.4 µm.
+#[test]
+fn fuzz_tiny_item_on_the_corner_sliver_of_a_tile() {
+    let s = |v: u8| 1e-4 * (f64::from(v) + 1.0);
+    let mk = |i: usize, x: i16, z: i16, yaw: i16, (w, h, d): (u8, u8, u8)| {
+        let (w, h, d) = (s(w), s(h) * 0.25, s(d));
+        Item::new(
+            format!("i{i}"),
+            Pose2::new(f64::from(x) * 3e-6, f64::from(z) * 3e-6, f64::from(yaw) * 1e-3),
+            Box3::from_size(w, h, d),
+        )
+        .with_mass(0.5)
+    };
+    let items = vec![mk(0, 14, -2560, 16192, (70, 163, 213)), mk(1, 0, 0, 0, (0, 0, 0))];
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6, "{}", m.max_penetration);
+    assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{}", m.max_drop);
+}
