@@ -1,7 +1,8 @@
 //! A picture of a laid-out pile: top view and side view, each item's
 //! outline shaded by its height, so a person sees the pile at a glance.
 
-use messypile::{Item, Pose3, Vec3};
+use messypile::polygon::convex_hull_indices;
+use messypile::{Item, Pose3, Vec2, Vec3};
 use std::fmt::Write as _;
 
 /// The 8 world corners of an item's box under its pose.
@@ -9,32 +10,10 @@ fn world_corners(item: &Item, pose: Pose3) -> [Vec3; 8] {
     item.bbox.corners().map(|c| pose.transform_point(c))
 }
 
-/// Convex hull of 2D points (Andrew's monotone chain), counter-clockwise.
-fn hull(mut pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
-    pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    pts.dedup();
-    if pts.len() < 3 {
-        return pts;
-    }
-    let cross = |o: (f64, f64), a: (f64, f64), b: (f64, f64)| (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
-    let mut lower: Vec<(f64, f64)> = Vec::new();
-    for &p in &pts {
-        while lower.len() >= 2 && cross(lower[lower.len() - 2], lower[lower.len() - 1], p) <= 0.0 {
-            lower.pop();
-        }
-        lower.push(p);
-    }
-    let mut upper: Vec<(f64, f64)> = Vec::new();
-    for &p in pts.iter().rev() {
-        while upper.len() >= 2 && cross(upper[upper.len() - 2], upper[upper.len() - 1], p) <= 0.0 {
-            upper.pop();
-        }
-        upper.push(p);
-    }
-    lower.pop();
-    upper.pop();
-    lower.extend(upper);
-    lower
+/// Convex hull of 2D points, in order (the engine's monotone chain).
+fn hull(pts: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    let v: Vec<Vec2> = pts.iter().map(|&(x, y)| Vec2::new(x, y)).collect();
+    convex_hull_indices(&v).into_iter().map(|i| pts[i]).collect()
 }
 
 /// A colour from blue-grey (low) to warm white (high), `t` in [0, 1].

@@ -39,7 +39,7 @@ use crate::geom::{Plane, Pose3, Vec2, Vec3};
 use crate::item::Item;
 use crate::layout::{pose_on_plane, Config};
 use crate::pile_lp::{solve_pile_from, PileRow};
-use crate::polygon::ConvexPolygon;
+use crate::polygon::{convex_hull_indices, ConvexPolygon};
 
 /// Step of the central differences on the slopes (dimensionless): the
 /// truncation error is O(step²) ≈ 1e-12 relative, the rounding error
@@ -229,28 +229,10 @@ fn faces(item: &Item, th: Theta) -> Faces {
     Faces { tilt: poses[0].tilt(), up, down, shadow: shadow_of(&world) }
 }
 
-/// Convex hull of the projected corners (monotone chain), as a polygon.
+/// Convex hull of the projected corners, as a polygon.
 fn shadow_of(world: &[Vec3; 8]) -> Option<ConvexPolygon> {
-    let mut p: Vec<Vec2> = world.iter().map(|c| c.xz()).collect();
-    p.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.z.total_cmp(&b.z)));
-    p.dedup();
-    if p.len() < 3 {
-        return None;
-    }
-    let mut hull: Vec<Vec2> = Vec::with_capacity(16);
-    for pass in 0..2 {
-        let start = hull.len();
-        let seq: Vec<Vec2> = if pass == 0 { p.clone() } else { p.iter().rev().copied().collect() };
-        for q in seq {
-            while hull.len() >= start + 2
-                && (hull[hull.len() - 1] - hull[hull.len() - 2]).cross(q - hull[hull.len() - 2]) <= 0.0
-            {
-                hull.pop();
-            }
-            hull.push(q);
-        }
-        hull.pop();
-    }
+    let p: Vec<Vec2> = world.iter().map(|c| c.xz()).collect();
+    let hull: Vec<Vec2> = convex_hull_indices(&p).into_iter().map(|i| p[i]).collect();
     ConvexPolygon::new(&hull).ok()
 }
 

@@ -14,6 +14,7 @@
 
 use crate::geom::{Pose3, Vec2, Vec3};
 use crate::item::Item;
+use crate::polygon::convex_hull_indices;
 use crate::tolerance::LINEAR_SLOP_M;
 
 /// Two items closer than this (or overlapping) are in contact, metres: the
@@ -311,34 +312,14 @@ pub fn tangents(n: Vec3) -> (Vec3, Vec3) {
 }
 
 /// Keeps the points whose projections on the plane ⟂ `n` are corners of
-/// their 2D convex hull (Andrew's monotone chain), in hull order.
+/// their 2D convex hull, in hull order.
 fn reduce_to_hull(pts: Vec<Vec3>, n: Vec3) -> Vec<Vec3> {
     if pts.len() <= 2 {
         return pts;
     }
     let (t1, t2) = tangents(n);
-    let mut p2: Vec<(Vec2, usize)> =
-        pts.iter().enumerate().map(|(i, p)| (Vec2::new(p.dot(t1), p.dot(t2)), i)).collect();
-    p2.sort_by(|a, b| a.0.x.total_cmp(&b.0.x).then(a.0.z.total_cmp(&b.0.z)).then(a.1.cmp(&b.1)));
-    p2.dedup_by(|a, b| a.0 == b.0);
-    if p2.len() <= 2 {
-        return p2.into_iter().map(|(_, i)| pts[i]).collect();
-    }
-    let turn = |o: Vec2, a: Vec2, b: Vec2| (a - o).cross(b - o);
-    let mut hull: Vec<(Vec2, usize)> = Vec::with_capacity(2 * p2.len());
-    for pass in 0..2 {
-        let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &(Vec2, usize)>> =
-            if pass == 0 { Box::new(p2.iter()) } else { Box::new(p2.iter().rev()) };
-        for &p in iter {
-            while hull.len() >= start + 2 && turn(hull[hull.len() - 2].0, hull[hull.len() - 1].0, p.0) <= 0.0 {
-                hull.pop();
-            }
-            hull.push(p);
-        }
-        hull.pop();
-    }
-    hull.into_iter().map(|(_, i)| pts[i]).collect()
+    let p2: Vec<Vec2> = pts.iter().map(|p| Vec2::new(p.dot(t1), p.dot(t2))).collect();
+    convex_hull_indices(&p2).into_iter().map(|i| pts[i]).collect()
 }
 
 /// Every contact of a pile: touching or intersecting pairs (separation at

@@ -312,6 +312,40 @@ impl ConvexPolygon {
     }
 }
 
+/// The convex hull of `points` (Andrew's monotone chain, 1979), as indices
+/// into `points`, counter-clockwise in `(x, z)`, without collinear or
+/// repeated points. Ties are broken by index, so the result is
+/// deterministic. Fewer than 3 distinct points give them all (sorted).
+#[must_use]
+pub fn convex_hull_indices(points: &[Vec2]) -> Vec<usize> {
+    let mut idx: Vec<usize> = (0..points.len()).filter(|&i| points[i].is_finite()).collect();
+    idx.sort_by(|&a, &b| {
+        let (p, q) = (points[a], points[b]);
+        p.x.total_cmp(&q.x).then(p.z.total_cmp(&q.z)).then(a.cmp(&b))
+    });
+    idx.dedup_by(|a, b| points[*a] == points[*b]);
+    if idx.len() < 3 {
+        return idx;
+    }
+    let mut hull: Vec<usize> = Vec::with_capacity(2 * idx.len());
+    for pass in 0..2 {
+        let start = hull.len();
+        let seq: Box<dyn Iterator<Item = &usize>> =
+            if pass == 0 { Box::new(idx.iter()) } else { Box::new(idx.iter().rev()) };
+        for &i in seq {
+            while hull.len() >= start + 2
+                && orient2d(points[hull[hull.len() - 2]], points[hull[hull.len() - 1]], points[i])
+                    != Orientation::CounterClockwise
+            {
+                hull.pop();
+            }
+            hull.push(i);
+        }
+        hull.pop();
+    }
+    hull
+}
+
 fn separated_by_an_edge(a: &ConvexPolygon, b: &ConvexPolygon) -> bool {
     a.edges().any(|e| b.corners().iter().all(|&p| e.outside_distance(p) >= 0.0))
 }
