@@ -547,6 +547,15 @@ pub fn solve_pile_from(
     let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
     let mut active = w0;
     let mut in_active = vec![false; rows.len()];
+    let mut rows_of_item: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (id, r) in rows.iter().enumerate() {
+        rows_of_item[r.up].push(id);
+        if let Some(dn) = r.down {
+            rows_of_item[dn].push(id);
+        }
+    }
+    let mut stamp = vec![0u32; rows.len()];
+    let mut touched: Vec<usize> = Vec::new();
     for &id in &active {
         in_active[id] = true;
     }
@@ -632,7 +641,23 @@ pub fn solve_pile_from(
         // (Bland's rule, when it is on, needs a fixed order).
         let mut cand: Vec<(usize, f64, f64)> = Vec::new(); // (row, a·d, slack)
         let mut t_max = f64::INFINITY;
-        for (id, r) in rows.iter().enumerate() {
+        // Only rows of items that move along d can block the step: a
+        // released support usually moves one item and what rests on it, so
+        // the test is local (rows in id order, so ties stay deterministic).
+        touched.clear();
+        for j in 0..n {
+            if d[3 * j] != 0.0 || d[3 * j + 1] != 0.0 || d[3 * j + 2] != 0.0 {
+                for &id in &rows_of_item[j] {
+                    if stamp[id] != pivots + 1 {
+                        stamp[id] = pivots + 1;
+                        touched.push(id);
+                    }
+                }
+            }
+        }
+        touched.sort_unstable();
+        for &id in &touched {
+            let r = &rows[id];
             if in_active[id] {
                 continue;
             }
