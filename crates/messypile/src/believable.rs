@@ -691,32 +691,45 @@ pub const LIFT_ROUNDS: usize = 32;
 fn settle_down(items: &[Item], poses: &mut [Pose3]) -> f64 {
     let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
     let mut largest = 0.0f64;
-    for j in 0..items.len() {
-        let mut drop = boxes[j].lowest().max(0.0);
-        if drop <= SETTLE_TOLERANCE_M {
-            continue;
-        }
-        let (lo_j, hi_j) = boxes[j].aabb();
-        for (i, bi) in boxes.iter().enumerate() {
-            if i == j {
+    // An earlier item can come to rest on a later one beside it (they touch
+    // without overlapping in the table plane); when that later one settles,
+    // the earlier one hangs again. So passes repeat until nothing moves.
+    for _pass in 0..SETTLE_PASSES {
+        let mut moved = false;
+        for j in 0..items.len() {
+            let mut drop = boxes[j].lowest().max(0.0);
+            if drop <= SETTLE_TOLERANCE_M {
                 continue;
             }
-            let (lo_i, hi_i) = bi.aabb();
-            if lo_i.x > hi_j.x || lo_j.x > hi_i.x || lo_i.z > hi_j.z || lo_j.z > hi_i.z || lo_i.y > hi_j.y {
-                continue;
+            let (lo_j, hi_j) = boxes[j].aabb();
+            for (i, bi) in boxes.iter().enumerate() {
+                if i == j {
+                    continue;
+                }
+                let (lo_i, hi_i) = bi.aabb();
+                if lo_i.x > hi_j.x || lo_j.x > hi_i.x || lo_i.z > hi_j.z || lo_j.z > hi_i.z || lo_i.y > hi_j.y {
+                    continue;
+                }
+                if let Some(t) = crate::check::drop_onto(&boxes[j], bi) {
+                    drop = drop.min(t);
+                }
             }
-            if let Some(t) = crate::check::drop_onto(&boxes[j], bi) {
-                drop = drop.min(t);
+            if drop > SETTLE_TOLERANCE_M {
+                poses[j].position.y -= drop;
+                boxes[j] = Obb::new(&items[j], poses[j]);
+                largest = largest.max(drop);
+                moved = true;
             }
         }
-        if drop > SETTLE_TOLERANCE_M {
-            poses[j].position.y -= drop;
-            boxes[j] = Obb::new(&items[j], poses[j]);
-            largest = largest.max(drop);
+        if !moved {
+            break;
         }
     }
     largest
 }
+
+/// Most settling passes (each one over every item, in placement order).
+pub const SETTLE_PASSES: usize = 16;
 
 /// Drops smaller than this are left alone by the settling pass, metres: a
 /// tenth of the base length, far under the 1 µm "floating" threshold.

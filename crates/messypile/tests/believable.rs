@@ -189,3 +189,43 @@ fn fuzz_tiny_item_on_the_corner_sliver_of_a_tile() {
     assert!(m.max_penetration <= 1e-6, "{}", m.max_penetration);
     assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{}", m.max_drop);
 }
+
+/// Found by `fuzz/layout_items` (crash-bf40da88): five millimetre boxes
+/// where an earlier item came to rest beside a later one that then settled
+/// lower, leaving the earlier one hanging 0.11 mm; settling now repeats
+/// until nothing moves.
+#[test]
+fn fuzz_earlier_item_left_hanging_after_a_later_one_settles() {
+    // The fuzzer's raw fields: x, z, yaw, w, h, d, off, mass.
+    type Raw = (i16, i16, i16, u8, u8, u8, i8, u8);
+    let raw: [Raw; 5] = [
+        (221, 8, 2113, 58, 40, 0, 0, 0),
+        (213, 8, 1, 0, 113, 255, -5, 255),
+        (1279, -1, -1, 255, 255, 255, -65, 0),
+        (255, 40, 0, 0, 149, 221, 0, 8),
+        (0, 0, 0, 0, 0, 0, 0, 0),
+    ];
+    let s = |v: u8| 1e-4 * (f64::from(v) + 1.0);
+    let items: Vec<Item> = raw
+        .iter()
+        .enumerate()
+        .map(|(i, &(x, z, yaw, w, h, d, off, mass))| {
+            let (w, h, d) = (s(w), s(h) * 0.25, s(d));
+            let o = 1e-4 * f64::from(off);
+            Item::new(
+                format!("i{i}"),
+                Pose2::new(f64::from(x) * 3e-6, f64::from(z) * 3e-6, f64::from(yaw) * 1e-3),
+                Box3::new(
+                    messypile::Vec3::new(-0.5 * w + o, -0.5 * h, -0.5 * d),
+                    messypile::Vec3::new(0.5 * w + o, 0.5 * h, 0.5 * d),
+                ),
+            )
+            .with_mass(0.5 + f64::from(mass) * 0.1)
+        })
+        .collect();
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6, "{}", m.max_penetration);
+    assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{}", m.max_drop);
+}
