@@ -681,6 +681,10 @@ pub const ACCEPT_SLACK_M: f64 = 1e-5;
 /// The SLP stops when every trust region has shrunk below this (rad).
 pub const MIN_TRUST_REGION: f64 = 1e-6;
 
+/// Lifting along the normal is used only where it opens the gap at least
+/// this fast (n · separating axis); otherwise the box goes straight up.
+pub const LIFT_MIN_ALIGNMENT: f64 = 0.2;
+
 /// Rounds of lifting along the normal before the straight-up last resort.
 pub const LIFT_ROUNDS: usize = 32;
 
@@ -743,12 +747,15 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
     let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
     // The earlier boxes that can touch box j (bounds overlap), and how far
     // the worst of them or the table reaches into it along n.
-    let need_of = |boxes: &[Obb], j: usize, n: Vec3| -> (f64, f64) {
-        let mut need = 0.0f64;
+    // How far box j must move along n to clear the table and every earlier
+    // box it meets (None: n does not open the gap, j is under or beside
+    // one of them), and the highest top among those it meets.
+    let need_of = |boxes: &[Obb], j: usize, n: Vec3| -> (Option<f64>, f64) {
+        let mut need = Some(0.0f64);
         let mut top = f64::NEG_INFINITY;
         let low = boxes[j].lowest();
         if low < 0.0 {
-            need = need.max(-low / n.y.max(1e-3));
+            need = need.map(|v| v.max(-low / n.y.max(1e-3)));
             top = top.max(0.0);
         }
         let (lo_j, hi_j) = boxes[j].aabb();
@@ -765,9 +772,10 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
             }
             let (s, axis) = separation(bi, &boxes[j]);
             if s < 0.0 {
-                // Moving j by d along n opens the gap on `axis` by d (n·axis).
-                need = need.max(-s / n.dot(axis).max(0.05));
                 top = top.max(hi_i.y);
+                // Moving j by d along n opens the gap on `axis` by d (n·axis).
+                let along = n.dot(axis);
+                need = if along > LIFT_MIN_ALIGNMENT { need.map(|v| v.max(-s / along)) } else { None };
             }
         }
         (need, top)
@@ -777,23 +785,32 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
         let mut total = 0.0;
         let mut clear = false;
         for _round in 0..LIFT_ROUNDS {
-            let (need, _) = need_of(&boxes, j, n);
-            if !(need > 0.0) {
-                clear = true;
-                break;
+            let (need, top) = need_of(&boxes, j, n);
+            match need {
+                Some(v) if !(v > 0.0) => {
+                    clear = true;
+                    break;
+                }
+                Some(v) => {
+                    // A hair more than needed, so the separation is ≥ 0 after rounding.
+                    let d = v * (1.0 + 1e-9) + 1e-15;
+                    poses[j].position += n * d;
+                    total += d;
+                }
+                None => {
+                    // The last resort, always enough: straight up until the
+                    // box is above everything it meets. The settling pass
+                    // then lowers it exactly onto the first thing below.
+                    let d = (top - boxes[j].lowest()).max(0.0) * (1.0 + 1e-9) + 1e-12;
+                    poses[j].position.y += d;
+                    total += d;
+                }
             }
-            // A hair more than needed, so the separation is ≥ 0 after rounding.
-            let d = need * (1.0 + 1e-9) + 1e-15;
-            poses[j].position += n * d;
             boxes[j] = Obb::new(&items[j], poses[j]);
-            total += d;
         }
         if !clear {
-            // The last resort, always enough: straight up until the box is
-            // above everything it still meets. The settling pass then lowers
-            // it exactly onto the first thing below.
-            let (need, top) = need_of(&boxes, j, n);
-            if need > 0.0 && top.is_finite() {
+            let (_, top) = need_of(&boxes, j, n);
+            if top.is_finite() {
                 let d = (top - boxes[j].lowest()).max(0.0) * (1.0 + 1e-9) + 1e-12;
                 poses[j].position.y += d;
                 boxes[j] = Obb::new(&items[j], poses[j]);

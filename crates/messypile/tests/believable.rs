@@ -229,3 +229,54 @@ fn fuzz_earlier_item_left_hanging_after_a_later_one_settles() {
     assert!(m.max_penetration <= 1e-6, "{}", m.max_penetration);
     assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{}", m.max_drop);
 }
+
+/// The fuzz target's mapping from raw fields to items (x, z, yaw, w, h, d,
+/// off, mass, raw yaw).
+type FuzzRaw = (i16, i16, i16, u8, u8, u8, i8, u8, Option<f64>);
+
+fn fuzz_items(raw: &[FuzzRaw]) -> Vec<Item> {
+    let s = |v: u8| 1e-4 * (f64::from(v) + 1.0);
+    raw.iter()
+        .enumerate()
+        .map(|(i, &(x, z, yaw, w, h, d, off, mass, rw))| {
+            let (w, h, d) = (s(w), s(h) * 0.25, s(d));
+            let o = 1e-4 * f64::from(off);
+            let mut it = Item::new(
+                format!("i{i}"),
+                Pose2::new(f64::from(x) * 3e-6, f64::from(z) * 3e-6, f64::from(yaw) * 1e-3),
+                Box3::new(
+                    messypile::Vec3::new(-0.5 * w + o, -0.5 * h, -0.5 * d),
+                    messypile::Vec3::new(0.5 * w + o, 0.5 * h, 0.5 * d),
+                ),
+            )
+            .with_mass(0.5 + f64::from(mass) * 0.1);
+            if let Some(v) = rw {
+                it.pose.yaw = v;
+            }
+            it
+        })
+        .collect()
+}
+
+/// Found by `fuzz/layout_items` (crash-b09c6804): a tiny item wedged under
+/// the raised edge of a tilted block; lifting it along its own normal drove
+/// it further in (56 µm). Now a box whose separating axis does not open
+/// along its normal goes straight up, and settles back down exactly.
+#[test]
+fn fuzz_tiny_item_wedged_under_a_tilted_block() {
+    let r = Some(-1.1655535480901393e-88);
+    let items = fuzz_items(&[
+        (33, 0, 0, 0, 221, 0, 0, 0, None),
+        (0, 0, 0, 173, 173, 173, -83, 173, r),
+        (-21075, -21075, -21075, 173, 173, 173, -83, 173, r),
+        (-21075, -21075, -21075, 173, 173, 173, -83, 173, r),
+        (-21075, -21075, -21075, 173, 173, 173, -83, 173, r),
+        (-21075, -21075, -21075, 173, 173, 173, -83, 0, None),
+        (0, 0, 0, 0, 0, 0, 0, 0, None),
+    ]);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6, "{}", m.max_penetration);
+    assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{}", m.max_drop);
+}
