@@ -320,14 +320,7 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
 }
 
 /// Builds the linearised rows at `th` (in increments δθ), with pruning.
-fn build_rows(
-    items: &[Item],
-    th: &[Theta],
-    trust: &[f64],
-    first: bool,
-    rows: &mut Vec<PileRow>,
-    kinds: &mut Vec<RowKind>,
-) {
+fn build_rows(items: &[Item], th: &[Theta], trust: &[f64], rows: &mut Vec<PileRow>, kinds: &mut Vec<RowKind>) {
     rows.clear();
     kinds.clear();
     let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t)).collect();
@@ -355,7 +348,6 @@ fn build_rows(
         // follow them when they rise): the bound grows along the order.
         reach_sum += HEIGHT_STEP_SIZES * item.bbox.size().length();
         let reach = reach_sum;
-        let _ = first;
         for (slot, (g, bound)) in [
             ([1.0, 0.0, 0.0], trust[j]),
             ([-1.0, 0.0, 0.0], trust[j]),
@@ -567,7 +559,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let mut prev_active: Vec<RowKind> = Vec::new();
     let mut prev_up: Vec<usize> = Vec::new();
     for iter in 0..config.max_iterations.max(1) {
-        build_rows(items, &th, &trust, iter == 0, &mut rows, &mut kinds);
+        build_rows(items, &th, &trust, &mut rows, &mut kinds);
         // Warm start from the previous round's active rows, where they can
         // all be found again (the optimum moves little between rounds).
         let start = row_starts(n, &rows);
