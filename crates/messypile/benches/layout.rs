@@ -1,0 +1,47 @@
+//! Layout and check benchmarks: `cargo bench -p messypile --bench layout`.
+//! Group `layout/<mode>/<family>/<N>`; `check/<N>`.
+
+#![allow(missing_docs)] // criterion_group! generates undocumented items.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use messypile::check::measure;
+use messypile::{layout_pile, Config, Family, Mode, Pile, Pose3};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn layouts(c: &mut Criterion) {
+    // Mode seed up to 1 000 items (its hull is quadratic without a spatial
+    // index: 10 000 is issue 5's work); believable where it is fast enough
+    // to sample today (see BENCHMARKS.md).
+    let plan: [(Mode, &[usize]); 2] = [(Mode::Seed, &[10, 52, 200, 1000]), (Mode::Believable, &[10, 52])];
+    for (mode, counts) in plan {
+        let mut group = c.benchmark_group(format!("layout/{mode}"));
+        group.sample_size(10).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
+        for family in Family::ALL {
+            for &n in counts {
+                let Ok(pile) = Pile::new(family.generate(n, 1)) else { continue };
+                let config = Config::with_mode(mode);
+                group.bench_with_input(BenchmarkId::new(family.name(), n), &pile, |b, pile| {
+                    b.iter(|| black_box(layout_pile(black_box(pile), &config)));
+                });
+            }
+        }
+        group.finish();
+    }
+}
+
+fn checks(c: &mut Criterion) {
+    let mut group = c.benchmark_group("check");
+    group.sample_size(10).measurement_time(Duration::from_secs(2));
+    for n in [52usize, 1000] {
+        let Ok(pile) = Pile::new(Family::Deal.generate(n, 1)) else { continue };
+        let poses: Vec<Pose3> = layout_pile(&pile, &Config::with_mode(Mode::Seed)).poses().collect();
+        group.bench_with_input(BenchmarkId::new("measure", n), &poses, |b, poses| {
+            b.iter(|| black_box(measure(pile.items(), black_box(poses))));
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, layouts, checks);
+criterion_main!(benches);
