@@ -99,6 +99,35 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         seed: u64,
     },
+    /// Write a scene of an arrangement of poker cards: spread, fan, offset, squared or grid.
+    Arrange {
+        /// spread | fan | offset | squared | grid
+        kind: String,
+        /// Number of cards.
+        #[arg(long, default_value_t = 52)]
+        count: usize,
+        /// Spread spacing / offset step along the column, metres.
+        #[arg(long, default_value_t = 0.015)]
+        spacing: f64,
+        /// Spread curvature, 1/m (0: a straight ribbon).
+        #[arg(long, default_value_t = 0.0)]
+        curvature: f64,
+        /// Fan angle step, degrees.
+        #[arg(long, default_value_t = 4.0)]
+        step: f64,
+        /// Grid columns.
+        #[arg(long, default_value_t = 13)]
+        columns: usize,
+        /// Grid gap, metres.
+        #[arg(long, default_value_t = 0.005)]
+        gap: f64,
+        /// Seed of the natural jitter (squared always jitters; others only with --jitter).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Add natural sub-millimetre, sub-degree jitter.
+        #[arg(long)]
+        jitter: bool,
+    },
     /// Draw a layout (JSON; stdin when FILE is absent or `-`) as SVG to stdout.
     Render {
         /// Layout file, or `-` for stdin.
@@ -252,6 +281,46 @@ fn run(cli: Cli) -> Result<String, Failure> {
                 return Err(Failure::Input(format!("option --counts: {c} is more than the report's limit of 10000")));
             }
             Ok(report::run_report(&report::ReportPlan { families, counts, modes, piles, seed }))
+        }
+        Command::Arrange { kind, count, spacing, curvature, step, columns, gap, seed, jitter } => {
+            use messypile::arrange;
+            if count > messypile::tolerance::MAX_ITEMS {
+                return Err(Failure::Input(format!(
+                    "option --count: {count} is more than the limit of {}",
+                    messypile::tolerance::MAX_ITEMS
+                )));
+            }
+            for (name, v) in [("--spacing", spacing), ("--curvature", curvature), ("--step", step), ("--gap", gap)] {
+                if !v.is_finite() || v.abs() > 1e3 {
+                    return Err(Failure::Input(format!(
+                        "option {name}: {v} is not a finite number of reasonable size"
+                    )));
+                }
+            }
+            let card = messypile::poker_card_box();
+            let j = jitter.then(|| arrange::Jitter::natural(seed));
+            let origin = messypile::Pose2::default();
+            let items = match kind.as_str() {
+                "spread" => arrange::spread(count, card, origin, spacing, curvature, j),
+                "fan" => arrange::fan(
+                    count,
+                    card,
+                    messypile::Vec2::ZERO,
+                    messypile::Vec2::new(0.0, 0.035),
+                    0.0,
+                    step.to_radians(),
+                    j,
+                ),
+                "offset" => arrange::offset_stack(count, card, origin, messypile::Vec2::new(0.0, spacing), j),
+                "squared" => arrange::squared(count, card, origin, seed),
+                "grid" => arrange::grid(count, card, origin, columns, gap, j),
+                other => {
+                    return Err(Failure::Input(format!(
+                        "argument KIND: unknown arrangement {other:?} (known: spread, fan, offset, squared, grid)"
+                    )))
+                }
+            };
+            Ok(write_scene(&items))
         }
         Command::Render { file } => {
             let text = read_input(file.as_ref())?;

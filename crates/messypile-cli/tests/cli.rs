@@ -213,3 +213,21 @@ fn report_prints_a_row_per_family_count_and_mode() {
     let rows = text.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| family")).count();
     assert_eq!(rows, 6 * 2 * messypile::Mode::ALL.len(), "{text}");
 }
+
+#[test]
+fn arrange_then_layout_is_a_pipeline() {
+    for kind in ["spread", "fan", "offset", "squared", "grid"] {
+        let scene = bin().args(["arrange", kind, "--count", "12"]).output().unwrap();
+        assert!(scene.status.success(), "{kind}: {}", String::from_utf8_lossy(&scene.stderr));
+        let out = run_stdin(&["layout", "--mode", "believable"], &String::from_utf8(scene.stdout).unwrap());
+        assert!(out.status.success(), "{kind}");
+        let check = run_stdin(&["check", "--json"], &String::from_utf8(out.stdout).unwrap());
+        let v: serde_json::Value = serde_json::from_slice(&check.stdout).unwrap();
+        assert_eq!(v["items"], 12, "{kind}");
+        assert_eq!(v["floating"], 0, "{kind}");
+        assert_eq!(v["not_in_equilibrium"], 0, "{kind}");
+    }
+    let bad = bin().args(["arrange", "pyramid"]).output().unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("unknown arrangement \"pyramid\""));
+}

@@ -31,6 +31,7 @@
 //! | [`predicates`] | exact `orient2d` and its symbolically perturbed form |
 //! | [`polygon`] | convex polygons, half-planes, clipping |
 //! | [`support`] | the seed's bounded convex hull and support-plane descent |
+//! | [`arrange`] | arrangements: spread, fan, offset stack, squared deck, grid |
 //! | [`believable`] | mode `believable`: the pile as one LP on real geometry |
 //! | [`pile_lp`] | the structured active-set LP solver of the pile |
 //! | [`simplex`] | the exact three-variable LP (one item's support plane) |
@@ -44,6 +45,7 @@
 //! | [`tolerance`] | every tolerance and limit, with its unit |
 //! | `json` (feature `json`) | the JSON interchange format |
 
+pub mod arrange;
 pub mod believable;
 pub mod check;
 #[cfg(feature = "equilibrium")]
