@@ -121,10 +121,7 @@ impl Obb {
                 }
                 continue;
             }
-            let (mut a, mut b) = ((-half[k] - o) / v, (half[k] - o) / v);
-            if a > b {
-                core::mem::swap(&mut a, &mut b);
-            }
+            let (a, b) = slab(o, v, half[k]);
             t0 = t0.max(a);
             t1 = t1.min(b);
             if t0 > t1 {
@@ -132,6 +129,17 @@ impl Obb {
             }
         }
         Some((t0, t1))
+    }
+}
+
+/// The parameters `t` where `|offset + t · rate| ≤ half` (a slab test; `rate`
+/// non-zero), as an ordered interval.
+fn slab(offset: f64, rate: f64, half: f64) -> (f64, f64) {
+    let (a, b) = ((-half - offset) / rate, (half - offset) / rate);
+    if a > b {
+        (b, a)
+    } else {
+        (a, b)
     }
 }
 
@@ -205,10 +213,7 @@ pub fn drop_onto(a: &Obb, b: &Obb) -> Option<f64> {
             }
             continue;
         }
-        let (mut t0, mut t1) = ((-r - d) / v, (r - d) / v);
-        if t0 > t1 {
-            core::mem::swap(&mut t0, &mut t1);
-        }
+        let (t0, t1) = slab(d, v, r);
         lo = lo.max(t0);
         hi = hi.min(t1);
         if lo > hi {

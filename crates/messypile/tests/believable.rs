@@ -172,17 +172,7 @@ const BELIEVABLE_CORPUS_HASH: u64 = 0xe9fc_ecb4_fca8_7d4a;
 /// an area threshold) and the lift along its normal left 6.4 µm.
 #[test]
 fn fuzz_tiny_item_on_the_corner_sliver_of_a_tile() {
-    let s = |v: u8| 1e-4 * (f64::from(v) + 1.0);
-    let mk = |i: usize, x: i16, z: i16, yaw: i16, (w, h, d): (u8, u8, u8)| {
-        let (w, h, d) = (s(w), s(h) * 0.25, s(d));
-        Item::new(
-            format!("i{i}"),
-            Pose2::new(f64::from(x) * 3e-6, f64::from(z) * 3e-6, f64::from(yaw) * 1e-3),
-            Box3::from_size(w, h, d),
-        )
-        .with_mass(0.5)
-    };
-    let items = vec![mk(0, 14, -2560, 16192, (70, 163, 213)), mk(1, 0, 0, 0, (0, 0, 0))];
+    let items = fuzz_items(&[(14, -2560, 16192, 70, 163, 213, 0, 0, None), (0, 0, 0, 0, 0, 0, 0, 0, None)]);
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
     let poses: Vec<Pose3> = out.poses().collect();
     let m = measure(&items, &poses);
@@ -196,33 +186,13 @@ fn fuzz_tiny_item_on_the_corner_sliver_of_a_tile() {
 /// until nothing moves.
 #[test]
 fn fuzz_earlier_item_left_hanging_after_a_later_one_settles() {
-    // The fuzzer's raw fields: x, z, yaw, w, h, d, off, mass.
-    type Raw = (i16, i16, i16, u8, u8, u8, i8, u8);
-    let raw: [Raw; 5] = [
-        (221, 8, 2113, 58, 40, 0, 0, 0),
-        (213, 8, 1, 0, 113, 255, -5, 255),
-        (1279, -1, -1, 255, 255, 255, -65, 0),
-        (255, 40, 0, 0, 149, 221, 0, 8),
-        (0, 0, 0, 0, 0, 0, 0, 0),
-    ];
-    let s = |v: u8| 1e-4 * (f64::from(v) + 1.0);
-    let items: Vec<Item> = raw
-        .iter()
-        .enumerate()
-        .map(|(i, &(x, z, yaw, w, h, d, off, mass))| {
-            let (w, h, d) = (s(w), s(h) * 0.25, s(d));
-            let o = 1e-4 * f64::from(off);
-            Item::new(
-                format!("i{i}"),
-                Pose2::new(f64::from(x) * 3e-6, f64::from(z) * 3e-6, f64::from(yaw) * 1e-3),
-                Box3::new(
-                    messypile::Vec3::new(-0.5 * w + o, -0.5 * h, -0.5 * d),
-                    messypile::Vec3::new(0.5 * w + o, 0.5 * h, 0.5 * d),
-                ),
-            )
-            .with_mass(0.5 + f64::from(mass) * 0.1)
-        })
-        .collect();
+    let items = fuzz_items(&[
+        (221, 8, 2113, 58, 40, 0, 0, 0, None),
+        (213, 8, 1, 0, 113, 255, -5, 255, None),
+        (1279, -1, -1, 255, 255, 255, -65, 0, None),
+        (255, 40, 0, 0, 149, 221, 0, 8, None),
+        (0, 0, 0, 0, 0, 0, 0, 0, None),
+    ]);
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
     let poses: Vec<Pose3> = out.poses().collect();
     let m = measure(&items, &poses);
@@ -230,8 +200,8 @@ fn fuzz_earlier_item_left_hanging_after_a_later_one_settles() {
     assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{}", m.max_drop);
 }
 
-/// The fuzz target's mapping from raw fields to items (x, z, yaw, w, h, d,
-/// off, mass, raw yaw).
+/// The fuzz target's mapping (`fuzz/fuzz_targets/layout_items.rs`) from raw
+/// fields to items: x, z, yaw, w, h, d, off, mass, raw yaw.
 type FuzzRaw = (i16, i16, i16, u8, u8, u8, i8, u8, Option<f64>);
 
 fn fuzz_items(raw: &[FuzzRaw]) -> Vec<Item> {
