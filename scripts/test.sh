@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Every test of the project: formatting, lints (warnings denied), all Rust
-# tests (unit, integration, property, end-to-end through the command).
+# tests (unit, integration, property, end-to-end through the command), then
+# the web tests (wasm module, Node tests of the TypeScript API, browser
+# tests of the demo table in Debian's chromium).
 # Idempotent; installs what it needs (rustfmt, clippy) when missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,3 +16,5 @@ echo "== cargo clippy (warnings denied)"
 cargo clippy --workspace --all-targets --all-features --locked -- -D warnings
 echo "== cargo test"
 cargo test --workspace --all-features --locked
+echo "== web: wasm module, TypeScript package, Node and browser tests"
+./web/scripts/test-web.sh

@@ -285,6 +285,26 @@ impl Error {
         }
     }
 
+    /// The input field the error is about, as the message names it (e.g.
+    /// `"yaw"`, `"min[1]"`, `"items"`), if any: for front ends that report
+    /// the field apart from the message (the wasm module, the JS error).
+    #[must_use]
+    pub fn field(&self) -> Option<String> {
+        match self {
+            Self::NonFinite { field, .. }
+            | Self::OutOfRange { field, .. }
+            | Self::WrongType { field, .. }
+            | Self::MissingField { field, .. }
+            | Self::UnknownField { field, .. }
+            | Self::ConflictingFields { field, .. }
+            | Self::InvalidValue { field, .. } => Some(field.clone()),
+            Self::InvertedBox { axis, .. } | Self::ZeroExtent { axis, .. } => Some(format!("min[{}]", axis.index())),
+            Self::DuplicateId { .. } => Some("id".to_string()),
+            Self::TooManyItems { .. } => Some("items".to_string()),
+            Self::Syntax { .. } | Self::InputTooLarge { .. } | Self::TooDeep { .. } => None,
+        }
+    }
+
     /// A short stable name of the cause, e.g. `"non_finite"`: for error codes
     /// across the wasm and C boundaries and for tests.
     #[must_use]

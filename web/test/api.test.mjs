@@ -1,0 +1,192 @@
+// Node tests of the wasm module through the TypeScript API (compiled to
+// dist/): determinism against the native `messypile` command, the check
+// measures, the arrangements, and every kind of bad input.
+//
+// Run after `npm run build:wasm && npm run build:lib` (scripts/test.sh does).
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { dirname, join } from 'node:path';
+import { Messypile, MessypileError, POKER_CARD, applyPoses, init, layoutPile } from '../dist/index.js';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, '..', '..');
+const wasm = readFileSync(join(here, '..', 'dist', 'messypile.wasm'));
+const mp = await Messypile.load(wasm);
+
+/** Runs the native command (built by cargo, debug profile: same bits as release). */
+function native(args, input) {
+  return execFileSync('cargo', ['run', '-q', '--locked', '-p', 'messypile-cli', '--', ...args], {
+    cwd: root,
+    input,
+    encoding: 'utf8',
+    maxBuffer: 64 << 20,
+  });
+}
+
+/** Bit-exact comparison of two numbers (Object.is also tells 0 from −0). */
+function sameBits(a, b, what) {
+  assert.ok(Object.is(a, b), `${what}: wasm ${a} != native ${b}`);
+}
+
+function sceneItems(scene) {
+  return scene.items.map(({ id, x, z, yaw, min, max }) => ({ id, x, z, yaw, min, max }));
+}
+
+test('the module speaks the ABI this package was built for', () => {
+  assert.equal(typeof mp.layoutPile, 'function');
+});
+
+test('the wasm scene generator gives the native generator\'s bits', () => {
+  const nat = JSON.parse(native(['deal', '--count', '52', '--seed', '7']));
+  const ours = mp.scene('deal', 52, 7);
+  assert.equal(ours.length, 52);
+  nat.items.forEach((it, i) => {
+    assert.equal(ours[i].id, it.id);
+    for (const f of ['x', 'z', 'yaw']) sameBits(ours[i][f], it[f], `item ${i} ${f}`);
+  });
+});
+
+for (const mode of ['seed', 'believable']) {
+  test(`a 52-card deal in mode ${mode} gives exactly the native layout's bits`, () => {
+    const sceneJson = native(['deal', '--count', '52', '--seed', '7']);
+    const nat = JSON.parse(native(['layout', '--mode', mode], sceneJson));
+    const items = sceneItems(JSON.parse(sceneJson));
+    const out = mp.layoutPile(items, { mode });
+    assert.equal(out.poses.length, 52);
+    assert.equal(out.report.mode, mode);
+    nat.items.forEach((it, i) => {
+      for (let k = 0; k < 3; k++) sameBits(out.poses[i].position[k], it.position[k], `item ${i} position[${k}]`);
+      for (let k = 0; k < 4; k++) sameBits(out.poses[i].quaternion[k], it.rotation[k], `item ${i} rotation[${k}]`);
+    });
+    // And the check measures agree with the native check of the same layout.
+    const check = mp.checkPile(items, out.poses);
+    const natCheck = JSON.parse(native(['check', '--json'], JSON.stringify(nat)));
+    sameBits(check.maxPenetration, natCheck.max_penetration_m, 'max penetration');
+    sameBits(check.maxDrop, natCheck.max_drop_m, 'max drop');
+    assert.equal(check.floating, natCheck.floating);
+    assert.equal(check.items.length, 52);
+  });
+}
+
+test('mode believable: no penetration, nothing floating, contacts hold every item up', () => {
+  const items = mp.scene('deal', 52, 3);
+  const out = mp.layoutPile(items, { mode: 'believable' });
+  const check = mp.checkPile(items, out.poses);
+  assert.ok(check.maxPenetration <= 1e-6, `penetration ${check.maxPenetration}`);
+  assert.equal(check.floating, 0);
+  assert.ok(out.contacts.length >= 52, `${out.contacts.length} contacts`);
+  // Forces are in units of each item's weight: the forces on an item from
+  // below sum to its own weight plus what rests on it — at least 1.
+  const up = new Array(52).fill(0);
+  for (const c of out.contacts) up[c.item] += c.force;
+  up.forEach((f, i) => assert.ok(f >= 1 - 1e-6, `item ${i} held by ${f}`));
+  assert.ok(out.items.every((d) => d.support === 'contacts'));
+});
+
+test('mode seed reports support triangles and effective centres of mass', () => {
+  const items = mp.scene('deal', 10, 2);
+  const out = mp.layoutPile(items, { mode: 'seed' });
+  assert.equal(out.items[0].support, 'table');
+  assert.ok(out.items.some((d) => d.support === 'plane' && d.supportPoints.length === 3));
+  for (const d of out.items) assert.ok(d.centerOfMass.every(Number.isFinite));
+});
+
+test('arrangements: a 52-card spread gives the native command\'s bits', () => {
+  // The command's spread: 15 mm spacing along +x from the origin.
+  const nat = JSON.parse(native(['arrange', 'spread', '--count', '52']));
+  const ours = mp.arrange('spread', 52, { spacing: 0.015 });
+  nat.items.forEach((it, i) => {
+    assert.equal(ours[i].id, it.id);
+    for (const f of ['x', 'z', 'yaw']) sameBits(ours[i][f], it[f], `card ${i} ${f}`);
+  });
+  const out = mp.layoutPile(ours, { mode: 'believable' });
+  const check = mp.checkPile(ours, out.poses);
+  assert.ok(check.maxPenetration <= 1e-6);
+  assert.equal(check.floating, 0);
+  const top = Math.max(...out.poses.map((p) => p.position[1]));
+  assert.ok(top < 5 * 0.0003, `a spread lies almost flat: top centre ${top} m`);
+  for (const kind of ['fan', 'offset', 'squared', 'grid']) {
+    const a = mp.arrange(kind, 13, { seed: 5, jitter: true });
+    const b = mp.arrange(kind, 13, { seed: 5, jitter: true });
+    assert.deepEqual(a, b, `${kind} is deterministic`);
+    assert.equal(a.length, 13);
+  }
+});
+
+test('size stands for a centred box; applyPoses sets position and quaternion', () => {
+  const a = mp.layoutPile([{ x: 0, z: 0, yaw: 0, size: [0.063, 0.0003, 0.088] }]);
+  const b = mp.layoutPile([{ x: 0, z: 0, yaw: 0, ...POKER_CARD }]);
+  assert.deepEqual(a.poses, b.poses);
+  const seen = [];
+  const obj = {
+    position: { set: (...v) => seen.push(['p', ...v]) },
+    quaternion: { set: (...v) => seen.push(['q', ...v]) },
+  };
+  applyPoses([obj], a.poses);
+  assert.deepEqual(seen[0], ['p', ...a.poses[0].position]);
+  assert.deepEqual(seen[1], ['q', ...a.poses[0].quaternion]);
+});
+
+test('the default module: layoutPile before init raises, after init works', async () => {
+  assert.throws(() => layoutPile([]), (e) => e instanceof MessypileError && e.kind === 'not_initialised');
+  await init(wasm);
+  assert.equal(layoutPile([]).poses.length, 0);
+});
+
+const card = (over) => ({ id: 'AS', x: 0, z: 0, yaw: 0, ...POKER_CARD, ...over });
+
+const BAD = [
+  ['non-finite x', [card({ x: NaN })], 'non_finite', 0, 'x'],
+  ['infinite yaw', [card({}), card({ id: 'KH', yaw: Infinity })], 'non_finite', 1, 'yaw'],
+  ['non-finite box', [card({ min: [-0.03, NaN, -0.04] })], 'non_finite', 0, 'min[1]'],
+  ['inverted box', [card({ min: [0.04, -0.001, -0.04], max: [0.03, 0.001, 0.04] })], 'inverted_box', 0, 'min[0]'],
+  ['zero extent', [card({ min: [-0.03, 0, -0.04], max: [0.03, 0, 0.04] })], 'zero_extent', 0, 'min[1]'],
+  ['coordinate past the limit', [card({ x: 1e9 })], 'out_of_range', 0, 'x'],
+  ['mass not positive', [card({ mass: 0 })], 'out_of_range', 0, 'mass'],
+  ['duplicate id', [card({}), card({ x: 0.1 })], 'duplicate_id', 1, 'id'],
+  ['missing field', [{ id: 'AS', x: 0, z: 0, ...POKER_CARD }], 'missing_field', 0, 'yaw'],
+  ['wrong type', [card({ z: '0' })], 'wrong_type', 0, 'z'],
+  ['wrong type in box', [card({ max: [0.03, 'a', 0.04] })], 'wrong_type', 0, 'max[1]'],
+  ['unknown field', [card({ colour: 'red' })], 'unknown_field', 0, 'colour'],
+  ['size and min', [card({ size: [0.06, 0.001, 0.09] })], 'conflicting_fields', 0, 'size'],
+  ['id with a newline', [card({ id: 'A\nS' })], 'invalid_value', 0, 'id'],
+  ['item not an object', [42], 'wrong_type', 0, 'items'],
+];
+
+for (const [name, items, kind, index, field] of BAD) {
+  test(`bad input raises a typed error: ${name}`, () => {
+    assert.throws(
+      () => mp.layoutPile(items, { mode: 'believable' }),
+      (e) => {
+        assert.ok(e instanceof MessypileError, `${e}`);
+        assert.equal(e.kind, kind, e.message);
+        assert.equal(e.itemIndex, index, e.message);
+        assert.equal(e.field, field, e.message);
+        assert.match(e.message, new RegExp(`item ${index}`));
+        return true;
+      },
+    );
+  });
+}
+
+test('bad options and bad poses raise typed errors', () => {
+  const items = [card({})];
+  const fail = (f, kind, field) =>
+    assert.throws(f, (e) => e instanceof MessypileError && e.kind === kind && e.field === field);
+  fail(() => mp.layoutPile(items, { mode: 'physics' }), 'invalid_value', 'mode');
+  fail(() => mp.layoutPile(items, { friction: -1 }), 'invalid_value', 'friction');
+  fail(() => mp.layoutPile('cards'), 'wrong_type', 'items');
+  fail(() => mp.checkPile(items, []), 'invalid_value', 'poses');
+  fail(() => mp.checkPile(items, [{ position: [0, NaN, 0], quaternion: [0, 0, 0, 1] }]), 'non_finite', 'position[1]');
+  fail(() => mp.checkPile(items, [{ position: [0, 0, 0], quaternion: [0, 0, 0, 2] }]), 'out_of_range', 'rotation');
+  fail(() => mp.arrange('pyramid', 3), 'invalid_value', 'kind');
+  fail(() => mp.arrange('spread', 3, { spacing: NaN }), 'invalid_value', 'params[3]');
+  fail(() => mp.scene('heap', 3), 'invalid_value', 'family');
+  fail(() => mp.layoutPile(new Array(100_001).fill(0).map((_, i) => card({ id: `c${i}` }))), 'too_many_items', 'items');
+  // After an error the module still works.
+  assert.equal(mp.layoutPile(items).poses.length, 1);
+});
