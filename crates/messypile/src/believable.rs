@@ -576,7 +576,8 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         // spirit): the candidate is accepted only if it lowers potential
         // energy plus a penalty on exact penetration; otherwise the trust
         // regions shrink and the round is solved again from the same poses.
-        // Round 0 (from the flat start, which is itself infeasible) is
+        // Round 0 (from the flat start, which is itself infeasible: a tall
+        // stack's penalised overlaps weigh less than its real height) is
         // always accepted.
         let mut cand = th.clone();
         let mut biggest = 0.0f64;
@@ -587,13 +588,16 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             }
             biggest = biggest.max(d[0].abs()).max(d[1].abs()).max(d[2].abs());
         }
-        let cand_merit = if round.optimal { merit(items, &cand) } else { f64::INFINITY };
-        let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).sum::<f64>();
+        // A round the LP could not finish (pivot budget, a singular
+        // refactorisation) still ends at a feasible point of its rows: it is
+        // judged by the same merit, but never widens a trust region.
+        let cand_merit = merit(items, &cand);
+        let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).fold(0.0, f64::max);
         if iter == 0 || cand_merit <= current_merit + slack {
             for j in 0..n {
                 let d = round.delta[j];
                 // Grow a trust region its step ran into.
-                if (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
+                if round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
                     trust[j] = (trust[j] * 2.0).min(MAX_TRUST_REGION);
                 }
             }
@@ -664,10 +668,12 @@ fn merit(items: &[Item], th: &[Theta]) -> f64 {
 /// (dimensionless): a micrometre of overlap costs like 0.1 mm of height.
 pub const PENETRATION_PENALTY: f64 = 100.0;
 
-/// A round is accepted when it raises the merit by at most this, metres of
-/// height per unit mass (10 µm): linearisation leaves sub-micrometre
-/// overlaps the exact pass removes, and a strict decrease would reject the
-/// very steps that converge.
+/// A round is accepted when it raises the merit by at most this many metres
+/// times the largest item's mass (10 µm): linearisation leaves
+/// sub-micrometre overlaps the exact pass removes, and a strict decrease
+/// would reject the very steps that converge. (Scaled by the largest mass,
+/// not the total: with the total, a 100-card deal flipped forever between
+/// two states 0.35 mm·mass apart, each within the other's slack.)
 pub const ACCEPT_SLACK_M: f64 = 1e-5;
 
 /// The SLP stops when every trust region has shrunk below this (rad).

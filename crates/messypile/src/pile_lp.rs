@@ -77,6 +77,11 @@ pub const FEASIBILITY_TOL_M: f64 = 1e-11;
 /// A warm start may violate rows by at most this (metres, and radians for
 /// bounds); those rows are relaxed to it, the rest is the cold start's job.
 pub const WARM_START_TOL_M: f64 = 1e-7;
+/// Exchanges between refactorisations once a factorisation has found the
+/// updated active set singular (see `solve_pile_from`): short enough that
+/// the product-form updates do not drift (measured: 16 left no 100-card
+/// deal round unsolved, 64 left 8 of 24).
+pub const SAFE_REFACTOR_INTERVAL: usize = 16;
 /// Size of the anti-degeneracy shift of the right-hand sides, metres.
 pub const DEGENERACY_SHIFT_M: f64 = 1e-12;
 /// Degenerate pivots in a row before Bland's rule takes over.
@@ -95,6 +100,7 @@ fn row_dot(r: &PileRow, x: &[f64]) -> f64 {
 }
 
 /// The block lower-triangular start matrix and its solves.
+#[derive(Clone)]
 struct TriBase<'a> {
     rows: &'a [PileRow],
     /// Row id at each position (position 3j + k belongs to item j).
@@ -201,6 +207,7 @@ impl<'a> TriBase<'a> {
 
 /// A dense LU factorisation `P B = L U` (partial pivoting), for a warm
 /// start from an arbitrary active set.
+#[derive(Clone)]
 struct DenseBase {
     n: usize,
     lu: Vec<f64>,
@@ -290,6 +297,7 @@ impl DenseBase {
 }
 
 /// The start matrix: block-triangular (cold start) or dense (warm start).
+#[derive(Clone)]
 enum Base<'a> {
     Tri(TriBase<'a>),
     Dense(DenseBase),
@@ -568,7 +576,12 @@ pub fn solve_pile_from(
     // The Woodbury correction grows by one per exchange and each solve costs
     // O(N·k): after this many exchanges the active matrix is factorised
     // afresh (dense LU, O(N³)) and the correction starts empty again.
-    let refactor_at = 3 * n + 32;
+    let mut refactor_at = 3 * n + 32;
+    // The state right after the last factorisation. The updates drift; if
+    // the next factorisation finds the active set singular (seen from about
+    // 100 cards: an exactly zero pivot), the solve goes back here and
+    // refactorises every SAFE_REFACTOR_INTERVAL exchanges from then on.
+    let mut checkpoint = (x.clone(), active.clone(), base.clone(), degenerate, bland);
     while pivots < max_pivots {
         if upd.len() >= refactor_at {
             // Each item back to exactly three rows of its own? Then the
@@ -578,6 +591,7 @@ pub fn solve_pile_from(
                 base = Base::Tri(tri);
                 upd = Updates::new();
                 lam = base.solve_t(&cvec);
+                checkpoint = (x.clone(), active.clone(), base.clone(), degenerate, bland);
                 continue;
             }
             let n3 = 3 * n;
@@ -592,6 +606,17 @@ pub fn solve_pile_from(
                     base = Base::Dense(lu);
                     upd = Updates::new();
                     lam = base.solve_t(&cvec);
+                    checkpoint = (x.clone(), active.clone(), base.clone(), degenerate, bland);
+                }
+                None if refactor_at > SAFE_REFACTOR_INTERVAL => {
+                    (x, active, base, degenerate, bland) = checkpoint.clone();
+                    in_active.iter_mut().for_each(|a| *a = false);
+                    for &id in &active {
+                        in_active[id] = true;
+                    }
+                    upd = Updates::new();
+                    lam = base.solve_t(&cvec);
+                    refactor_at = SAFE_REFACTOR_INTERVAL;
                 }
                 None => break,
             }

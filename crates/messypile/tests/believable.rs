@@ -165,7 +165,31 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-const BELIEVABLE_CORPUS_HASH: u64 = 0xe9fc_ecb4_fca8_7d4a;
+const BELIEVABLE_CORPUS_HASH: u64 = 0xc8d1_4062_1ce4_61ad;
+
+/// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
+/// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
+/// Woodbury-updated active set had gone singular: an exactly zero pivot at
+/// item 96's slope), the round was accepted unsolved and widened the trust
+/// regions, and the pile never recovered: potential energy 4.33 (a mean
+/// centre height of 43 mm for a 30 mm deck), not optimal, 0.16 mm lifted
+/// by the exact pass. Now the solve rolls back to its last factorisation
+/// and refactorises every 16 exchanges; unsolved rounds are judged by the
+/// merit like any other and never widen a trust region.
+#[test]
+fn deal_of_100_cards_survives_a_singular_refactorisation() {
+    let items = Family::Deal.generate(100, 7);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let r = out.report.clone().unwrap();
+    assert!(r.optimal, "{r:?}");
+    assert!(r.max_lift < 1e-6, "{r:?}");
+    assert_eq!(r.max_settle, 0.0, "{r:?}");
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let energy: f64 = items.iter().zip(&poses).map(|(it, p)| it.mass * p.transform_point(it.bbox.center()).y).sum();
+    assert!(energy < 1.38, "potential energy {energy}");
+}
 
 /// Found by `fuzz/layout_items` (crash-8fd987af): a 0.1 mm item dropped on a
 /// sliver of a 4 mm tile's corner got no support rows (its overlap was below
