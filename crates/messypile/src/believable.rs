@@ -554,7 +554,8 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let mut kinds = Vec::new();
     let mut report = BelievableReport { optimal: true, ..BelievableReport::default() };
     let mut forces = Vec::new();
-    let mut current_merit = f64::INFINITY;
+    // The flat start: finite, every overlap penalised.
+    let mut current_merit = merit(items, &th);
     let mut best: Snapshot = (f64::INFINITY, Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut prev_active: Vec<RowKind> = Vec::new();
     let mut prev_up: Vec<usize> = Vec::new();
@@ -578,7 +579,10 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         // regions shrink and the round is solved again from the same poses.
         // Round 0 (from the flat start, which is itself infeasible: a tall
         // stack's penalised overlaps weigh less than its real height) is
-        // always accepted.
+        // accepted when its LP was solved; an unsolved one must lower the
+        // merit like any other (accepting it regardless cost the thick
+        // family: 140 of 208 items out of equilibrium against 126, tilt p95
+        // 49° against 22°).
         let mut cand = th.clone();
         let mut biggest = 0.0f64;
         for j in 0..n {
@@ -593,7 +597,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         // judged by the same merit, but never widens a trust region.
         let cand_merit = merit(items, &cand);
         let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).fold(0.0, f64::max);
-        if iter == 0 || cand_merit <= current_merit + slack {
+        if (iter == 0 && round.optimal) || cand_merit <= current_merit + slack {
             for j in 0..n {
                 let d = round.delta[j];
                 // Grow a trust region its step ran into.
