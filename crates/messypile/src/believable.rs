@@ -96,7 +96,9 @@ pub struct BelievableReport {
     pub converged: bool,
     /// LP exchanges over all rounds.
     pub pivots: u32,
-    /// Whether every LP reached its optimum (every force ≥ 0).
+    /// Whether the LP of the round whose state is returned reached its
+    /// optimum (every force ≥ 0): the contact forces are then a static
+    /// equilibrium.
     pub optimal: bool,
     /// The largest lift the exact pass applied, metres.
     pub max_lift: f64,
@@ -552,7 +554,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let mut trust = vec![INITIAL_TRUST_REGION; n];
     let mut rows = Vec::new();
     let mut kinds = Vec::new();
-    let mut report = BelievableReport { optimal: true, ..BelievableReport::default() };
+    let mut report = BelievableReport::default();
     let mut forces = Vec::new();
     // The flat start: finite, every overlap penalised.
     let mut current_merit = merit(items, &th);
@@ -570,7 +572,6 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         prev_up = round.forces.iter().map(|&(id, _)| rows[id].up).collect();
         report.iterations = iter + 1;
         report.pivots += round.pivots;
-        report.optimal = round.optimal;
         report.rows = rows.len();
         forces = round.forces;
         // Trust-region SLP with a merit function (Fletcher 1982, in
@@ -608,6 +609,8 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             th = cand;
             current_merit = cand_merit;
             best = (current_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
+            // The report describes the state returned: was its LP solved?
+            report.optimal = round.optimal;
             if iter > 0 && round.optimal && biggest < CONVERGED_STEP {
                 report.converged = true;
                 break;

@@ -77,6 +77,12 @@ pub const FEASIBILITY_TOL_M: f64 = 1e-11;
 /// A warm start may violate rows by at most this (metres, and radians for
 /// bounds); those rows are relaxed to it, the rest is the cold start's job.
 pub const WARM_START_TOL_M: f64 = 1e-7;
+/// Most exchanges between refactorisations (fewer for small piles: 3N + 32).
+/// Each exchange's correction costs O(N · k) after k exchanges, a sparse
+/// refactorisation about O(N · fill): measured with `messypile layout` on a
+/// 300-card spread, 64 takes 1.0 s where 3N + 32 (932) took 6.7 s and 128
+/// took 12.8 s; a 100-card deal 2.6 s against 9 s.
+pub const REFACTOR_INTERVAL: usize = 64;
 /// Exchanges between refactorisations once a factorisation has found the
 /// updated active set singular (see `solve_pile_from`): short enough that
 /// the product-form updates do not drift (measured: 16 left no 100-card
@@ -210,7 +216,12 @@ impl<'a> TriBase<'a> {
 #[derive(Clone)]
 struct DenseBase {
     n: usize,
-    lu: Vec<f64>,
+    /// `L` by rows: the entries left of the unit diagonal that are not 0.
+    lower: Vec<Vec<(usize, f64)>>,
+    /// `U` by rows: the entries right of the diagonal that are not 0.
+    upper: Vec<Vec<(usize, f64)>>,
+    /// The diagonal of `U`.
+    diag: Vec<f64>,
     perm: Vec<usize>,
 }
 
@@ -247,7 +258,28 @@ impl DenseBase {
                 }
             }
         }
-        Some(Self { n, lu: a, perm })
+        // The factors of a pile's active set stay sparse (each row holds at
+        // most 6 entries and the fill follows the overlaps): stored by rows
+        // of their non-zero entries, a solve costs O(nnz), not O(n²) — the
+        // dense triangular solves were 60 % of a 300-card spread's time.
+        let mut lower = vec![Vec::new(); n];
+        let mut upper = vec![Vec::new(); n];
+        let mut diag = vec![0.0; n];
+        for r in 0..n {
+            for c in 0..n {
+                let v = a[r * n + c];
+                if c == r {
+                    diag[r] = v;
+                } else if v != 0.0 {
+                    if c < r {
+                        lower[r].push((c, v));
+                    } else {
+                        upper[r].push((c, v));
+                    }
+                }
+            }
+        }
+        Some(Self { n, lower, upper, diag, perm })
     }
 
     fn solve(&self, b: &[f64]) -> Vec<f64> {
@@ -255,38 +287,42 @@ impl DenseBase {
         let mut y: Vec<f64> = self.perm.iter().map(|&p| b[p]).collect();
         for r in 0..n {
             let mut s = y[r];
-            for c in 0..r {
-                s -= self.lu[r * n + c] * y[c];
+            for &(c, l) in &self.lower[r] {
+                s -= l * y[c];
             }
             y[r] = s;
         }
         for r in (0..n).rev() {
             let mut s = y[r];
-            for c in r + 1..n {
-                s -= self.lu[r * n + c] * y[c];
+            for &(c, u) in &self.upper[r] {
+                s -= u * y[c];
             }
-            y[r] = s / self.lu[r * n + r];
+            y[r] = s / self.diag[r];
         }
         y
     }
 
     fn solve_t(&self, c: &[f64]) -> Vec<f64> {
         let n = self.n;
-        // Uᵀ z = c, Lᵀ w = z, y = Pᵀ w.
+        // Uᵀ z = c, Lᵀ w = z, y = Pᵀ w — by columns of Uᵀ and Lᵀ, i.e. by
+        // rows of U and L: each finished entry is scattered forward.
         let mut z = c.to_vec();
         for r in 0..n {
-            let mut s = z[r];
-            for k in 0..r {
-                s -= self.lu[k * n + r] * z[k];
+            z[r] /= self.diag[r];
+            let zr = z[r];
+            if zr != 0.0 {
+                for &(k, u) in &self.upper[r] {
+                    z[k] -= u * zr;
+                }
             }
-            z[r] = s / self.lu[r * n + r];
         }
         for r in (0..n).rev() {
-            let mut s = z[r];
-            for k in r + 1..n {
-                s -= self.lu[k * n + r] * z[k];
+            let zr = z[r];
+            if zr != 0.0 {
+                for &(k, l) in &self.lower[r] {
+                    z[k] -= l * zr;
+                }
             }
-            z[r] = s;
         }
         let mut y = vec![0.0; n];
         for (k, &p) in self.perm.iter().enumerate() {
@@ -575,8 +611,8 @@ pub fn solve_pile_from(
     let mut lam = upd.apply_t(base.solve_t(&cvec));
     // The Woodbury correction grows by one per exchange and each solve costs
     // O(N·k): after this many exchanges the active matrix is factorised
-    // afresh (dense LU, O(N³)) and the correction starts empty again.
-    let mut refactor_at = 3 * n + 32;
+    // afresh (LU with sparse factors) and the correction starts empty again.
+    let mut refactor_at = (3 * n + 32).min(REFACTOR_INTERVAL);
     // The state right after the last factorisation. The updates drift; if
     // the next factorisation finds the active set singular (seen from about
     // 100 cards: an exactly zero pivot), the solve goes back here and
