@@ -10,17 +10,24 @@ use std::hint::black_box;
 use std::time::Duration;
 
 fn layouts(c: &mut Criterion) {
-    // Mode seed up to 1 000 items (its hull is quadratic without a spatial
-    // index: 10 000 is issue 5's work); believable where it is fast enough
-    // to sample today (see BENCHMARKS.md).
-    let plan: [(Mode, &[usize]); 2] = [(Mode::Seed, &[10, 52, 200, 1000]), (Mode::Believable, &[10, 52])];
-    for (mode, counts) in plan {
-        let mut group = c.benchmark_group(format!("layout/{mode}"));
+    // Mode seed up to 1 000 items (10 000 on the sparse scatter family; the
+    // dense families overlap everywhere, so their cost stays quadratic
+    // until buried items are culled), and without its spatial index at 200
+    // and 1 000 for the ratio; believable where it is fast enough to sample
+    // today (see BENCHMARKS.md).
+    let no_index = Config { spatial_index: false, ..Config::with_mode(Mode::Seed) };
+    let plan: [(&str, Config, &[usize]); 3] = [
+        ("seed", Config::with_mode(Mode::Seed), &[10, 52, 200, 1000]),
+        ("seed-no-index", no_index, &[200, 1000]),
+        ("believable", Config::with_mode(Mode::Believable), &[10, 52]),
+    ];
+    for (name, config, counts) in plan {
+        let mut group = c.benchmark_group(format!("layout/{name}"));
         group.sample_size(10).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
         for family in Family::ALL {
-            for &n in counts {
+            let extra: &[usize] = if name == "seed" && family == Family::Scatter { &[10_000] } else { &[] };
+            for &n in counts.iter().chain(extra) {
                 let Ok(pile) = Pile::new(family.generate(n, 1)) else { continue };
-                let config = Config::with_mode(mode);
                 group.bench_with_input(BenchmarkId::new(family.name(), n), &pile, |b, pile| {
                     b.iter(|| black_box(layout_pile(black_box(pile), &config)));
                 });

@@ -72,6 +72,10 @@ pub struct Config {
     /// `believable` (default [`DEFAULT_MAX_ITERATIONS`]); the layout says
     /// whether it converged within it.
     pub max_iterations: u32,
+    /// Mode `seed`: clip and weigh only the items a broad phase
+    /// ([`crate::spatial`]) finds overlapping (default true). A pure
+    /// optimisation: the layout is bit-identical with it off (tested).
+    pub spatial_index: bool,
 }
 
 /// Default of [`Config::friction`]: card on card or felt, roughly.
@@ -87,6 +91,7 @@ impl Default for Config {
             seed_mass: SeedMassParams::default(),
             friction: DEFAULT_FRICTION,
             max_iterations: DEFAULT_MAX_ITERATIONS,
+            spatial_index: true,
         }
     }
 }
@@ -224,13 +229,19 @@ pub fn seed_support_hull(items: &[Item], poses: &[Pose3], index: usize) -> Optio
     }
     let tops: Vec<_> = items[..index].iter().zip(poses).map(|(i, &p)| top_face(i, p)).collect();
     let mut hull = None;
-    fill_seed_hull(&mut hull, &items[index], &tops).then_some(())?;
+    fill_seed_hull(&mut hull, &items[index], &tops, None).then_some(())?;
     hull
 }
 
 /// Fills `hull` (reusing its allocation) for `item` over the earlier items'
-/// top faces; returns whether any face overlapped.
-fn fill_seed_hull(hull: &mut Option<BoundedConvexHull>, item: &Item, tops: &[Option<(ConvexPolygon, Plane)>]) -> bool {
+/// top faces — only those listed in `candidates` (ascending) when given;
+/// returns whether any face overlapped.
+fn fill_seed_hull(
+    hull: &mut Option<BoundedConvexHull>,
+    item: &Item,
+    tops: &[Option<(ConvexPolygon, Plane)>],
+    candidates: Option<&[usize]>,
+) -> bool {
     let Some(boundary) = footprint_polygon(item) else {
         return false;
     };
@@ -242,23 +253,52 @@ fn fill_seed_hull(hull: &mut Option<BoundedConvexHull>, item: &Item, tops: &[Opt
         None => hull.insert(BoundedConvexHull::new(boundary)),
     };
     let mut added = 0usize;
-    for (poly, plane) in tops.iter().flatten() {
-        if h.add_planar_polygon(poly, *plane) {
-            added += 1;
+    let mut add = |top: &Option<(ConvexPolygon, Plane)>| {
+        if let Some((poly, plane)) = top {
+            if h.add_planar_polygon(poly, *plane) {
+                added += 1;
+            }
         }
+    };
+    match candidates {
+        Some(c) => c.iter().for_each(|&i| add(&tops[i])),
+        None => tops.iter().for_each(add),
     }
     added > 0
 }
 
 fn layout_seed(items: &[Item], config: &Config) -> Layout {
-    let centers = seed_centers_of_mass(items, config.seed_mass);
+    // The broad phase: earlier items that can reach under each item, and
+    // later items whose footprint bounds meet its own (for the centres of
+    // mass). Supersets of what the exact tests keep, in ascending order, so
+    // the points and weights come in the same order as without it.
+    let (below, centers) = if config.spatial_index {
+        let reach: Vec<_> = items.iter().map(crate::spatial::reach_bounds).collect();
+        let (below, _) = crate::spatial::neighbours(&reach);
+        let polys: Vec<Option<ConvexPolygon>> = items.iter().map(footprint_polygon).collect();
+        let foot: Vec<_> = polys
+            .iter()
+            .zip(&reach)
+            .map(|(p, r)| p.as_ref().map_or(*r, |p| crate::spatial::polygon_bounds(p.corners())))
+            .collect();
+        let (_, above) = crate::spatial::neighbours(&foot);
+        let centers = crate::mass::seed_centers_of_mass_with(items, config.seed_mass, |i, out| {
+            if let Some(pi) = &polys[i] {
+                out.extend(above[i].iter().copied().filter(|&j| polys[j].as_ref().is_some_and(|pj| pi.overlaps(pj))));
+            }
+        });
+        (Some(below), centers)
+    } else {
+        (None, seed_centers_of_mass(items, config.seed_mass))
+    };
     let mut results: Vec<ItemResult> = Vec::with_capacity(items.len());
     let mut tops: Vec<Option<(ConvexPolygon, Plane)>> = Vec::with_capacity(items.len());
     let mut hull: Option<BoundedConvexHull> = None;
     for (index, item) in items.iter().enumerate() {
         let c = centers[index];
+        let candidates = below.as_ref().map(|b| b[index].as_slice());
         // Item 0, and items no earlier top face overlaps, lie flat.
-        let result = if index > 0 && fill_seed_hull(&mut hull, item, &tops) {
+        let result = if index > 0 && fill_seed_hull(&mut hull, item, &tops, candidates) {
             let search = hull.as_ref().map_or(TABLE_SEARCH, |h| h.find_support_plane(c));
             let pose = pose_on_plane(item.pose, item.bbox.min.y, search.support.plane());
             ItemResult { pose, center_of_mass: c, search: Some(search), contacts: Vec::new() }

@@ -35,6 +35,7 @@
 //! | [`believable`] | mode `believable`: the pile as one LP on real geometry |
 //! | [`pile_lp`] | the structured active-set LP solver of the pile |
 //! | [`simplex`] | the exact three-variable LP (one item's support plane) |
+//! | [`spatial`] | broad phase: which items can overlap (sort and sweep) |
 //! | [`mass`] | the seed's effective centres of mass |
 //! | [`layout`](mod@layout) | the pile: items → 3D poses, per [`Mode`] |
 //! | [`item`] | `Item` and the validated `Pile` |
@@ -62,6 +63,7 @@ pub mod polygon;
 pub mod predicates;
 pub mod scene;
 pub mod simplex;
+pub mod spatial;
 pub mod support;
 pub mod tolerance;
 
