@@ -25,7 +25,10 @@ fn world(stiff: bool) -> PhysicsWorld {
         p.contact_softness.natural_frequency = 2000.0;
         p.length_unit = 0.001;
     }
-    w.insert(RigidBodyBuilder::fixed().translation(Vector::new(0.0, -0.05, 0.0)), ColliderBuilder::cuboid(2.0, 0.05, 2.0).friction(0.5));
+    w.insert(
+        RigidBodyBuilder::fixed().translation(Vector::new(0.0, -0.05, 0.0)),
+        ColliderBuilder::cuboid(2.0, 0.05, 2.0).friction(0.5),
+    );
     w
 }
 
@@ -126,10 +129,13 @@ fn median_layout(items: &[Item], mode: Mode) -> (f64, Vec<Pose3>) {
 /// lower than i's: the engine changed the placement order.
 fn reordered(items: &[Item], poses: &[Pose3]) -> usize {
     let boxes = messypile::check::boxes(items, poses);
-    let flat: Vec<_> = boxes.iter().map(|b| messypile::check::Obb { center: Vec3::new(b.center.x, 0.0, b.center.z), ..*b }).collect();
+    let flat: Vec<_> =
+        boxes.iter().map(|b| messypile::check::Obb { center: Vec3::new(b.center.x, 0.0, b.center.z), ..*b }).collect();
     messypile::check::overlapping_pairs(&flat, 0.0)
         .into_iter()
-        .filter(|&(i, j)| messypile::check::penetration(&flat[i], &flat[j]) > 0.01 && poses[j].position.y + 1e-4 < poses[i].position.y)
+        .filter(|&(i, j)| {
+            messypile::check::penetration(&flat[i], &flat[j]) > 0.01 && poses[j].position.y + 1e-4 < poses[i].position.y
+        })
         .count()
 }
 
