@@ -561,6 +561,8 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let mut best: Snapshot = (f64::INFINITY, Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut prev_active: Vec<RowKind> = Vec::new();
     let mut prev_up: Vec<usize> = Vec::new();
+    let total_mass: f64 = items.iter().map(|it| it.mass).sum();
+    let mut stalled = 0u32;
     for iter in 0..config.max_iterations.max(1) {
         build_rows(items, &th, &trust, &mut rows, &mut kinds);
         // Warm start from the previous round's active rows, where they can
@@ -606,12 +608,21 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
                     trust[j] = (trust[j] * 2.0).min(MAX_TRUST_REGION);
                 }
             }
+            let gain = current_merit - cand_merit;
             th = cand;
             current_merit = cand_merit;
             best = (current_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
             // The report describes the state returned: was its LP solved?
             report.optimal = round.optimal;
             if iter > 0 && round.optimal && biggest < CONVERGED_STEP {
+                report.converged = true;
+                break;
+            }
+            // Solved rounds that no longer lower the merit measurably: the
+            // steps only zig-zag about a local optimum (a 100-card deal ran
+            // its 24 rounds changing the merit by < 1e-5 each).
+            stalled = if iter > 0 && round.optimal && gain < STALLED_GAIN_M * total_mass { stalled + 1 } else { 0 };
+            if stalled >= STALLED_ROUNDS {
                 report.converged = true;
                 break;
             }
@@ -682,6 +693,13 @@ pub const PENETRATION_PENALTY: f64 = 100.0;
 /// not the total: with the total, a 100-card deal flipped forever between
 /// two states 0.35 mm·mass apart, each within the other's slack.)
 pub const ACCEPT_SLACK_M: f64 = 1e-5;
+
+/// An accepted, solved round that lowers the merit by less than this many
+/// metres per unit of total mass (0.1 µm of mean height) has stalled.
+pub const STALLED_GAIN_M: f64 = 1e-7;
+
+/// After this many stalled rounds in a row the SLP stops as converged.
+pub const STALLED_ROUNDS: u32 = 2;
 
 /// The SLP stops when every trust region has shrunk below this (rad).
 pub const MIN_TRUST_REGION: f64 = 1e-6;
