@@ -78,6 +78,11 @@ controls.maxPolarAngle = Math.PI * 0.47;
 controls.minDistance = 0.08;
 controls.maxDistance = 2.5;
 controls.enableDamping = true;
+// Aim the camera now, not at the first frame: a click before it would cast
+// its ray from the unaimed camera (seen in the browser tests: a card
+// dropped 17 m away).
+controls.update();
+camera.updateMatrixWorld();
 
 scene.add(new THREE.HemisphereLight('#fff8ec', '#1b3323', 1.3));
 const sun = new THREE.DirectionalLight('#ffffff', 1.8);
@@ -398,6 +403,7 @@ const tablePlane = new THREE.Plane(new THREE.Vector3(0, 1, 0), 0);
 function pick(ev: { clientX: number; clientY: number }): { piece: Piece | null; point: THREE.Vector3 | null } {
   const r = renderer.domElement.getBoundingClientRect();
   ndc.set(((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1);
+  camera.updateMatrixWorld();
   ray.setFromCamera(ndc, camera);
   const bodies = [...pile, ...deck].map((p) => p.body);
   const hit = ray.intersectObjects(bodies, false)[0];
