@@ -247,16 +247,13 @@ pub struct Contact {
 #[must_use]
 pub fn overlapping_pairs(boxes: &[Obb], margin: f64) -> Vec<(usize, usize)> {
     let bounds: Vec<(Vec3, Vec3)> = boxes.iter().map(Obb::aabb).collect();
-    let mut order: Vec<usize> = (0..boxes.len()).collect();
-    order.sort_by(|&i, &j| bounds[i].0.x.total_cmp(&bounds[j].0.x).then(i.cmp(&j)));
     let mut pairs = Vec::new();
-    for (k, &i) in order.iter().enumerate() {
-        let (lo_i, hi_i) = bounds[i];
-        for &j in &order[k + 1..] {
-            let (lo_j, hi_j) = bounds[j];
-            if lo_j.x > hi_i.x + margin {
-                break;
-            }
+    crate::spatial::sweep_axis(
+        boxes.len(),
+        |i| bounds[i].0.x,
+        |i| bounds[i].1.x + margin,
+        |i, j| {
+            let ((lo_i, hi_i), (lo_j, hi_j)) = (bounds[i], bounds[j]);
             if lo_j.y <= hi_i.y + margin
                 && lo_i.y <= hi_j.y + margin
                 && lo_j.z <= hi_i.z + margin
@@ -264,8 +261,8 @@ pub fn overlapping_pairs(boxes: &[Obb], margin: f64) -> Vec<(usize, usize)> {
             {
                 pairs.push((i.min(j), i.max(j)));
             }
-        }
-    }
+        },
+    );
     pairs.sort_unstable();
     pairs
 }

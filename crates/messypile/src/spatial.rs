@@ -39,23 +39,38 @@ pub fn polygon_bounds(corners: &[Vec2]) -> Bounds2 {
     )
 }
 
-/// Calls `f(i, j)` for every pair, `i < j`, whose bounds overlap or touch
-/// (in sweep order).
-fn sweep(bounds: &[Bounds2], mut f: impl FnMut(usize, usize)) {
-    let mut order: Vec<usize> = (0..bounds.len()).collect();
-    order.sort_by(|&i, &j| bounds[i].0.x.total_cmp(&bounds[j].0.x).then(i.cmp(&j)));
+/// The sweep itself: sorts `0..n` by `lo(i)` (ties by index) and calls
+/// `f(i, j)` for every pair whose `[lo, hi]` intervals on that axis overlap
+/// or touch; the caller tests the other axes. Shared with
+/// [`crate::check::overlapping_pairs`].
+pub fn sweep_axis(n: usize, lo: impl Fn(usize) -> f64, hi: impl Fn(usize) -> f64, mut f: impl FnMut(usize, usize)) {
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| lo(i).total_cmp(&lo(j)).then(i.cmp(&j)));
     for (k, &i) in order.iter().enumerate() {
-        let (lo_i, hi_i) = bounds[i];
+        let hi_i = hi(i);
         for &j in &order[k + 1..] {
-            let (lo_j, hi_j) = bounds[j];
-            if lo_j.x > hi_i.x {
+            if lo(j) > hi_i {
                 break;
             }
+            f(i, j);
+        }
+    }
+}
+
+/// Calls `f(i, j)`, `i < j`, for every pair whose bounds overlap or touch
+/// (in sweep order).
+fn sweep(bounds: &[Bounds2], mut f: impl FnMut(usize, usize)) {
+    sweep_axis(
+        bounds.len(),
+        |i| bounds[i].0.x,
+        |i| bounds[i].1.x,
+        |i, j| {
+            let ((lo_i, hi_i), (lo_j, hi_j)) = (bounds[i], bounds[j]);
             if lo_j.z <= hi_i.z && lo_i.z <= hi_j.z {
                 f(i.min(j), i.max(j));
             }
-        }
-    }
+        },
+    );
 }
 
 /// Every pair `(i, j)`, `i < j`, whose bounds overlap or touch, sorted.
