@@ -197,11 +197,7 @@ fn deal_of_100_cards_survives_a_singular_refactorisation() {
 #[test]
 fn fuzz_tiny_item_on_the_corner_sliver_of_a_tile() {
     let items = fuzz_items(&[(14, -2560, 16192, 70, 163, 213, 0, 0, None), (0, 0, 0, 0, 0, 0, 0, 0, None)]);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let poses: Vec<Pose3> = out.poses().collect();
-    let m = measure(&items, &poses);
-    assert!(m.max_penetration <= 1e-6, "{}", m.max_penetration);
-    assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{}", m.max_drop);
+    assert_believable_clean(&items);
 }
 
 /// Found by `fuzz/layout_items` (crash-bf40da88): five millimetre boxes
@@ -217,9 +213,15 @@ fn fuzz_earlier_item_left_hanging_after_a_later_one_settles() {
         (255, 40, 0, 0, 149, 221, 0, 8, None),
         (0, 0, 0, 0, 0, 0, 0, 0, None),
     ]);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    assert_believable_clean(&items);
+}
+
+/// Lays `items` out in mode believable and asserts the fuzz target's
+/// invariants: no penetration past 1 µm, nothing floating.
+fn assert_believable_clean(items: &[Item]) {
+    let out = layout(items.to_vec(), &Config::with_mode(Mode::Believable)).unwrap();
     let poses: Vec<Pose3> = out.poses().collect();
-    let m = measure(&items, &poses);
+    let m = measure(items, &poses);
     assert!(m.max_penetration <= 1e-6, "{}", m.max_penetration);
     assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{}", m.max_drop);
 }
@@ -268,9 +270,5 @@ fn fuzz_tiny_item_wedged_under_a_tilted_block() {
         (-21075, -21075, -21075, 173, 173, 173, -83, 0, None),
         (0, 0, 0, 0, 0, 0, 0, 0, None),
     ]);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let poses: Vec<Pose3> = out.poses().collect();
-    let m = measure(&items, &poses);
-    assert!(m.max_penetration <= 1e-6, "{}", m.max_penetration);
-    assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{}", m.max_drop);
+    assert_believable_clean(&items);
 }
