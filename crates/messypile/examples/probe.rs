@@ -1,6 +1,7 @@
 //! Prints the believable solver's diagnostics for one scene family or
 //! arrangement (`spread`, `offset`: 15 mm steps, as `messypile arrange`):
-//! `cargo run --release --example probe -- FAMILY|ARRANGEMENT COUNT SEED`.
+//! `cargo run --release --example probe -- FAMILY|ARRANGEMENT COUNT SEED [REPEATS]`
+//! (REPEATS lays the pile out that many more times first, for a profiler).
 use messypile::check::measure;
 use messypile::{layout, Config, Family, Mode, Pose3};
 use std::time::Instant;
@@ -16,6 +17,10 @@ fn main() {
         "offset" => messypile::arrange::offset_stack(n, card, o, messypile::Vec2::new(0.0, 0.015), None),
         name => Family::from_name(name).unwrap_or(Family::Deal).generate(n, seed),
     };
+    let repeats: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(0);
+    for _ in 0..repeats {
+        let _ = layout(items.clone(), &Config::with_mode(Mode::Believable));
+    }
     let t = Instant::now();
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap_or_else(|e| panic!("{e}"));
     println!("{family} n={n} seed={seed}: {:?} in {:.3} ms", out.report, t.elapsed().as_secs_f64() * 1e3);

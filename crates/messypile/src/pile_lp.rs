@@ -69,8 +69,23 @@ pub enum PileLpError {
 
 /// Multipliers above `-FORCE_EPS × (largest weight)` count as ≥ 0.
 const FORCE_EPS: f64 = 1e-12;
-/// Directions with `|a·d|` below this (relative) do not block a step.
-const STEP_EPS: f64 = 1e-12;
+/// Rows whose `|a·d|` is below this, relative to `‖d‖∞` and the row's largest
+/// coefficient (at least 1), do not block a step; they are crossed, and
+/// their right-hand side shifted to the new point (bound shifting), so the
+/// point stays feasible for the rows as shifted. Measured with
+/// `cargo run --release --example probe -- offset N 7` (solitaire columns
+/// of N cards, 15 mm steps):
+///
+/// * 1e-12, crossed rows left violated (before): the LP pivoted on rows with
+///   relative `|a·d|` ≈ 1e-12, `‖d‖` grew to 1e9–1e16 and every later
+///   refactorisation met an exact zero pivot; N = 200: 11 of 15 rounds
+///   unsolved, 3.8 s; N = 500: 10 of 12, 12.5 s, 223 items out of
+///   equilibrium (test `offset_stack_of_500_cards_never_pivots_on_a_parallel_row`);
+/// * 1e-9, left violated: N = 500 66 s (violated rows then block every step);
+/// * 1e-12, shifted: N = 200 18 rounds, 4.4 s; N = 500 3 rounds, 6.0 s;
+/// * 1e-9, shifted (this): N = 200 3 rounds, 0.43 s; N = 500 3 rounds, 4.4 s;
+///   1e-7 measured the same with larger shifts.
+const STEP_EPS: f64 = 1e-9;
 /// Rows may be violated by this much within a step (Harris's tolerance),
 /// metres: far below anything measurable, far above rounding.
 pub const FEASIBILITY_TOL_M: f64 = 1e-11;
@@ -598,8 +613,20 @@ pub fn solve_pile_from(
             rows_of_item[dn].push(id);
         }
     }
+    // Right-hand sides, shifted where a skipped row was crossed.
+    let mut rhs: Vec<f64> = rows.iter().map(|r| r.rhs).collect();
+    let mut skipped: Vec<usize> = Vec::new();
     let mut stamp = vec![0u32; rows.len()];
     let mut touched: Vec<usize> = Vec::new();
+    let mut moved = vec![false; n];
+    // Each row's largest coefficient (at least 1), the scale of its a·d.
+    let row_norm: Vec<f64> = rows
+        .iter()
+        .map(|r| {
+            let down = if r.down.is_some() { r.g_down } else { [0.0; 3] };
+            r.g_up.iter().chain(&down).fold(1.0f64, |m, v| m.max(v.abs()))
+        })
+        .collect();
     for &id in &active {
         in_active[id] = true;
     }
@@ -701,37 +728,53 @@ pub fn solve_pile_from(
         // singular on nearly parallel rows. Ties go to the smallest row id
         // (Bland's rule, when it is on, needs a fixed order).
         let mut cand: Vec<(usize, f64, f64)> = Vec::new(); // (row, a·d, slack)
+        skipped.clear();
         let mut t_max = f64::INFINITY;
         // Only rows of items that move along d can block the step: a
         // released support usually moves one item and what rests on it, so
         // the test is local (rows in id order, so ties stay deterministic).
         touched.clear();
+        let mut reach = 0usize;
         for j in 0..n {
-            if d[3 * j] != 0.0 || d[3 * j + 1] != 0.0 || d[3 * j + 2] != 0.0 {
-                for &id in &rows_of_item[j] {
-                    if stamp[id] != pivots + 1 {
-                        stamp[id] = pivots + 1;
-                        touched.push(id);
+            moved[j] = d[3 * j] != 0.0 || d[3 * j + 1] != 0.0 || d[3 * j + 2] != 0.0;
+            if moved[j] {
+                reach += rows_of_item[j].len();
+            }
+        }
+        if 4 * reach > rows.len() {
+            // Most of the pile moves (a support low in a deal): one pass
+            // over every row in id order beats gathering and sorting them
+            // (the sort was a fifth of a 52-card deal's time). Same rows,
+            // same order.
+            touched
+                .extend((0..rows.len()).filter(|&id| moved[rows[id].up] || rows[id].down.is_some_and(|dn| moved[dn])));
+        } else {
+            for j in 0..n {
+                if moved[j] {
+                    for &id in &rows_of_item[j] {
+                        if stamp[id] != pivots + 1 {
+                            stamp[id] = pivots + 1;
+                            touched.push(id);
+                        }
                     }
                 }
             }
+            touched.sort_unstable();
         }
-        touched.sort_unstable();
         for &id in &touched {
             let r = &rows[id];
             if in_active[id] {
                 continue;
             }
             let ad = row_dot(r, &d);
-            let an = r
-                .g_up
-                .iter()
-                .chain(if r.down.is_some() { r.g_down.iter() } else { [].iter() })
-                .fold(0.0f64, |m, v| m.max(v.abs()));
-            if ad < -STEP_EPS * dnorm * an.max(1.0) {
-                let slack = (row_dot(r, &x) - r.rhs).max(0.0);
+            if ad < -STEP_EPS * dnorm * row_norm[id] {
+                let slack = (row_dot(r, &x) - rhs[id]).max(0.0);
                 t_max = t_max.min((slack + FEASIBILITY_TOL_M) / -ad);
                 cand.push((id, ad, slack));
+            } else if ad < 0.0 {
+                // Nearly parallel to the step (see STEP_EPS): crossed by at
+                // most t·|a·d|, then shifted so the point stays feasible.
+                skipped.push(id);
             }
         }
         let mut enter: Option<(usize, f64, f64)> = None; // (row, t, |a·d|)
@@ -763,6 +806,12 @@ pub fn solve_pile_from(
         };
         for (xi, di) in x.iter_mut().zip(&d) {
             *xi += t * di;
+        }
+        for &id in &skipped {
+            let v = row_dot(&rows[id], &x);
+            if v < rhs[id] {
+                rhs[id] = v;
+            }
         }
         // Row at position p changes from rows[active[p]] to rows[s]. When
         // an item only swaps one of its own supports for another and no

@@ -7,6 +7,7 @@ use messypile::arrange::{fan, grid, offset_stack, spread, squared, Jitter};
 use messypile::check::{measure, CONTACT_TOLERANCE_M};
 use messypile::equilibrium::{equilibrium, EquilibriumParams};
 use messypile::json::write_scene;
+use messypile::scene::card_name;
 use messypile::{layout, poker_card_box, Config, Item, Mode, Pose2, Pose3, Vec2};
 
 const T: f64 = 0.0003;
@@ -17,7 +18,9 @@ fn all(count: usize, seed: u64) -> Vec<(&'static str, Vec<Item>)> {
     let j = Some(Jitter::natural(seed));
     vec![
         ("spread", spread(count, card, o, 0.015, 0.0, j)),
-        ("spread-arc", spread(count, card, o, 0.015, 4.0, j)),
+        // An arc of at most half a turn: a longer ribbon on a tight circle
+        // would lie on itself (500 cards on a 0.25 m radius make 4.8 laps).
+        ("spread-arc", spread(count, card, o, 0.015, arc_curvature(count, 0.015), j)),
         ("fan", fan(count, card, Vec2::ZERO, Vec2::new(0.0, 0.035), 0.0, 4f64.to_radians(), j)),
         ("offset", offset_stack(count, card, o, Vec2::new(0.0, 0.018), j)),
         ("squared", squared(count, card, o, seed)),
@@ -25,32 +28,45 @@ fn all(count: usize, seed: u64) -> Vec<(&'static str, Vec<Item>)> {
     ]
 }
 
+/// 4 /m (a 0.25 m radius), or less so that the ribbon turns at most by π.
+fn arc_curvature(count: usize, spacing: f64) -> f64 {
+    4f64.min(core::f64::consts::PI / (count as f64 * spacing))
+}
+
+/// Lays out in mode `believable` and asserts the check: no penetration,
+/// nothing floating, every item in equilibrium, the order kept.
+fn assert_passes_the_check(name: &str, items: &[Item]) {
+    let count = items.len();
+    // Placement order: the i-th item is the i-th card of the deck.
+    for (i, item) in items.iter().enumerate() {
+        assert_eq!(item.id, card_name(i), "{name} {count}: item {i} out of order");
+    }
+    let out = layout(items.to_vec(), &Config::with_mode(Mode::Believable)).unwrap();
+    assert_eq!(out.items.len(), count);
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(items, &poses);
+    assert!(m.max_penetration <= 1e-6, "{name} {count}: penetration {}", m.max_penetration);
+    assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{name} {count}: drop {}", m.max_drop);
+    let e = equilibrium(items, &poses, EquilibriumParams::default());
+    assert!(e.not_in_equilibrium.is_empty(), "{name} {count}: {:?} out of equilibrium", e.not_in_equilibrium);
+}
+
 #[test]
 fn every_arrangement_passes_the_check_in_believable() {
     for count in [1, 2, 52] {
         for (name, items) in all(count, 7) {
             assert_eq!(items.len(), count);
-            let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-            let poses: Vec<Pose3> = out.poses().collect();
-            let m = measure(&items, &poses);
-            assert!(m.max_penetration <= 1e-6, "{name} {count}: penetration {}", m.max_penetration);
-            assert!(m.max_drop <= CONTACT_TOLERANCE_M, "{name} {count}: drop {}", m.max_drop);
-            let e = equilibrium(&items, &poses, EquilibriumParams::default());
-            assert!(e.not_in_equilibrium.is_empty(), "{name} {count}: {:?} out of equilibrium", e.not_in_equilibrium);
+            assert_passes_the_check(name, &items);
         }
     }
 }
 
 #[test]
-fn order_is_kept_and_500_cards_lay_out() {
+fn every_arrangement_of_500_cards_passes_the_check_in_believable() {
     for (name, items) in all(500, 3) {
-        let ids: Vec<String> = items.iter().map(|i| i.id.clone()).collect();
-        assert_eq!(ids[0], "AS", "{name}");
-        assert_eq!(ids[52], "AS#2", "{name}");
-        // Mode seed at 500 (believable at 500 is issue 5's speed work).
-        let out = layout(items, &Config::with_mode(Mode::Seed)).unwrap();
-        assert_eq!(out.items.len(), 500);
-        assert!(out.poses().all(|p| p.is_finite()), "{name}");
+        assert_eq!(items[0].id, "AS", "{name}");
+        assert_eq!(items[52].id, "AS#2", "{name}");
+        assert_passes_the_check(name, &items);
     }
 }
 

@@ -165,7 +165,7 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-const BELIEVABLE_CORPUS_HASH: u64 = 0x435d_131b_c822_5520;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x6ec2_7801_e861_c129;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -189,6 +189,27 @@ fn deal_of_100_cards_survives_a_singular_refactorisation() {
     assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
     let energy: f64 = items.iter().zip(&poses).map(|(it, p)| it.mass * p.transform_point(it.bbox.center()).y).sum();
     assert!(energy < 1.38, "potential energy {energy}");
+}
+
+/// A 500-card solitaire column (`arrange::offset_stack`, 15 mm steps, no
+/// jitter). The LP pivoted on rows nearly parallel to its step (relative
+/// |a·d| ≈ 1e-12), the active matrix went numerically singular (‖d‖ grew to
+/// 1e9–1e16) and every refactorisation after found an exact zero pivot: 10
+/// of 12 rounds unsolved, 12.5 s, and cards 9–231 left with their front
+/// edges 1.08 µm above the table (past the contact tolerance), so 223 of
+/// 500 were out of equilibrium. Now such rows are crossed with their
+/// right-hand side shifted, not pivoted on: 3 rounds, each solved.
+#[test]
+fn offset_stack_of_500_cards_never_pivots_on_a_parallel_row() {
+    let card = poker_card_box();
+    let items = messypile::arrange::offset_stack(500, card, Pose2::default(), messypile::Vec2::new(0.0, 0.015), None);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let r = out.report.clone().unwrap();
+    assert!(r.optimal && r.converged, "{r:?}");
+    assert!(r.iterations <= 6, "{r:?}");
+    let v = verdict(&items, Mode::Believable);
+    assert!(v.penetration <= 1e-6 && v.floating == 0, "penetration {} floating {}", v.penetration, v.floating);
+    assert_eq!(v.unbalanced, 0, "out of equilibrium");
 }
 
 /// Found by `fuzz/layout_items` (crash-8fd987af): a 0.1 mm item dropped on a
