@@ -38,7 +38,7 @@ use crate::check::{overlapping_pairs, separation, Obb};
 use crate::geom::{Plane, Pose3, Vec2, Vec3};
 use crate::item::Item;
 use crate::layout::{pose_on_plane, Config};
-use crate::pile_lp::{solve_pile_from, PileRow};
+use crate::pile_lp::{solve_pile_from, Budget, PileRow};
 use crate::polygon::{convex_hull_indices, ConvexPolygon};
 
 /// Step of the central differences on the slopes (dimensionless): the
@@ -479,7 +479,7 @@ struct Round {
     optimal: bool,
 }
 
-fn solve_round(items: &[Item], th: &[Theta], rows: &[PileRow], warm: Option<&[usize]>) -> Round {
+fn solve_round(items: &[Item], th: &[Theta], rows: &[PileRow], warm: Option<&[usize]>, work_per_row: u32) -> Round {
     let n = items.len();
     let comp = components(n, rows);
     let mut members: Vec<Vec<usize>> = vec![Vec::new(); n];
@@ -527,7 +527,11 @@ fn solve_round(items: &[Item], th: &[Theta], rows: &[PileRow], warm: Option<&[us
             let mine: Vec<usize> = w.iter().filter(|&&id| comp[rows[id].up] == root).map(|&id| lid[id]).collect();
             (mine.len() == 3 * m.len()).then_some(mine)
         });
-        match solve_pile_from(&c, &lrows, start.as_deref(), 64 + per * m.len() as u32) {
+        // Work linear in the size of this LP (rows and variables), so no
+        // input makes a round super-quadratic (see `Config::lp_work_per_row`).
+        let size = (lrows.len() + 3 * m.len()) as u64;
+        let budget = Budget { pivots: 64 + per * m.len() as u32, work: u64::from(work_per_row).saturating_mul(size) };
+        match solve_pile_from(&c, &lrows, start.as_deref(), budget) {
             Ok(s) => {
                 for (k, &i) in m.iter().enumerate() {
                     delta[i] = s.x[k];
@@ -569,7 +573,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         // all be found again (the optimum moves little between rounds).
         let start = row_starts(n, &rows);
         let warm = if prev_active.is_empty() { None } else { map_active(&prev_active, &prev_up, &kinds, &start) };
-        let round = solve_round(items, &th, &rows, warm.as_deref());
+        let round = solve_round(items, &th, &rows, warm.as_deref(), config.lp_work_per_row);
         prev_active = round.forces.iter().map(|&(id, _)| kinds[id]).collect();
         prev_up = round.forces.iter().map(|&(id, _)| rows[id].up).collect();
         report.iterations = iter + 1;

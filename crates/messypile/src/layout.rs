@@ -76,6 +76,18 @@ pub struct Config {
     /// ([`crate::spatial`]) finds overlapping (default true). A pure
     /// optimisation: the layout is bit-identical with it off (tested).
     pub spatial_index: bool,
+    /// Mode `believable`: the work each LP round may do, per row and
+    /// variable of its LP (default [`DEFAULT_LP_WORK_PER_ROW`]; units:
+    /// entries read or written, see [`crate::pile_lp::Budget`]). It bounds
+    /// the layout's cost by `max_iterations` × this × the LP's size, which
+    /// is at most quadratic in the item count whatever the input; a round
+    /// that reaches it stops unsolved (the layout is still free of
+    /// intersections and floating items, and reports `optimal: false`).
+    /// Lower it to cap a frame's cost. The default is 10× the most any
+    /// round used on the report's piles up to 200 items and the 500-card
+    /// arrangements (measured: 89 000 on a 200-item mixed pile, 100 000 on
+    /// the cold start of a 500-card offset stack).
+    pub lp_work_per_row: u32,
 }
 
 /// Default of [`Config::friction`]: card on card or felt, roughly.
@@ -83,6 +95,9 @@ pub const DEFAULT_FRICTION: f64 = 0.5;
 
 /// Default of [`Config::max_iterations`].
 pub const DEFAULT_MAX_ITERATIONS: u32 = 24;
+
+/// Default of [`Config::lp_work_per_row`].
+pub const DEFAULT_LP_WORK_PER_ROW: u32 = 1_000_000;
 
 impl Default for Config {
     fn default() -> Self {
@@ -92,6 +107,7 @@ impl Default for Config {
             friction: DEFAULT_FRICTION,
             max_iterations: DEFAULT_MAX_ITERATIONS,
             spatial_index: true,
+            lp_work_per_row: DEFAULT_LP_WORK_PER_ROW,
         }
     }
 }

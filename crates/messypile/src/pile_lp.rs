@@ -226,10 +226,10 @@ impl<'a> TriBase<'a> {
     }
 }
 
-/// A dense LU factorisation `P B = L U` (partial pivoting), for a warm
-/// start from an arbitrary active set.
+/// A sparse LU factorisation `P B = L U` (partial pivoting), for a warm
+/// start from an arbitrary active set and for refactorisations.
 #[derive(Clone)]
-struct DenseBase {
+struct LuBase {
     n: usize,
     /// `L` by rows: the entries left of the unit diagonal that are not 0.
     lower: Vec<Vec<(usize, f64)>>,
@@ -240,60 +240,111 @@ struct DenseBase {
     perm: Vec<usize>,
 }
 
-impl DenseBase {
-    fn factor(mut a: Vec<f64>, n: usize) -> Option<Self> {
-        let mut perm: Vec<usize> = (0..n).collect();
-        let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+impl LuBase {
+    /// Factorises the matrix whose row `r` has the entries `a[r]` (column,
+    /// value; any order, repeats summed). Right-looking elimination in
+    /// column order with partial pivoting (largest magnitude, ties to the
+    /// smaller row): a pile's active rows couple an item with one below it,
+    /// so in placement order the fill stays within the items' own columns
+    /// and the work follows the non-zeros — where the dense factorisation it
+    /// replaces took O(n²) memory (7 GB for 10 000 items) and O(n³) time.
+    /// `None` when a pivot is below 1e-13 of the largest entry (singular).
+    fn factor(a: Vec<Vec<(usize, f64)>>, n: usize) -> Option<Self> {
+        // Each row sorted by column, repeats summed, zeros dropped.
+        let mut rows: Vec<Vec<(usize, f64)>> = a
+            .into_iter()
+            .map(|mut r| {
+                r.sort_unstable_by_key(|e| e.0);
+                let mut out: Vec<(usize, f64)> = Vec::with_capacity(r.len());
+                for (c, v) in r {
+                    match out.last_mut() {
+                        Some(last) if last.0 == c => last.1 += v,
+                        _ => out.push((c, v)),
+                    }
+                }
+                out.retain(|e| e.1 != 0.0);
+                out
+            })
+            .collect();
+        if rows.len() != n || rows.iter().any(|r| r.last().is_some_and(|e| e.0 >= n)) {
+            return None;
+        }
+        let scale = rows.iter().flatten().fold(0.0f64, |m, e| m.max(e.1.abs())).max(f64::MIN_POSITIVE);
+        // Rows with an entry in each column (may name rows already pivoted,
+        // or whose entry was cancelled: checked on use).
+        let mut col_rows: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (r, row) in rows.iter().enumerate() {
+            for &(c, _) in row {
+                col_rows[c].push(r);
+            }
+        }
+        // Multipliers of each original row, by pivot column.
+        let mut mult: Vec<Vec<(usize, f64)>> = vec![Vec::new(); n];
+        let mut pivoted = vec![false; n];
+        let mut perm = Vec::with_capacity(n);
+        let mut upper = Vec::with_capacity(n);
+        let mut diag = Vec::with_capacity(n);
+        let mut merged: Vec<(usize, f64)> = Vec::new();
         for k in 0..n {
-            let mut p = k;
-            for r in k + 1..n {
-                if a[r * n + k].abs() > a[p * n + k].abs() {
-                    p = r;
+            // Entries left of column k are gone from unpivoted rows, so a
+            // row's entry in column k, if any, is its first.
+            let lead = |r: usize, rows: &[Vec<(usize, f64)>]| rows[r].first().filter(|e| e.0 == k).map(|e| e.1);
+            let mut cands = core::mem::take(&mut col_rows[k]);
+            cands.sort_unstable();
+            cands.dedup();
+            cands.retain(|&r| !pivoted[r] && lead(r, &rows).is_some());
+            let mut best: Option<(usize, f64)> = None;
+            for &r in &cands {
+                let v = lead(r, &rows).unwrap_or(0.0).abs();
+                if best.is_none_or(|(_, bv)| v > bv) {
+                    best = Some((r, v));
                 }
             }
-            if !(a[p * n + k].abs() > 1e-13 * scale) {
+            let (p, pv) = best?;
+            if !(pv > 1e-13 * scale) {
                 return None;
             }
-            if p != k {
-                for c in 0..n {
-                    a.swap(k * n + c, p * n + c);
+            pivoted[p] = true;
+            let prow = core::mem::take(&mut rows[p]);
+            let piv = prow[0].1;
+            for &r in &cands {
+                if r == p {
+                    continue;
                 }
-                perm.swap(k, p);
-            }
-            let piv = a[k * n + k];
-            for r in k + 1..n {
-                let f = a[r * n + k] / piv;
-                if f != 0.0 {
-                    a[r * n + k] = f;
-                    for c in k + 1..n {
-                        a[r * n + c] -= f * a[k * n + c];
-                    }
-                } else {
-                    a[r * n + k] = 0.0;
-                }
-            }
-        }
-        // The factors of a pile's active set stay sparse (each row holds at
-        // most 6 entries and the fill follows the overlaps): stored by rows
-        // of their non-zero entries, a solve costs O(nnz), not O(n²) — the
-        // dense triangular solves were 60 % of a 300-card spread's time.
-        let mut lower = vec![Vec::new(); n];
-        let mut upper = vec![Vec::new(); n];
-        let mut diag = vec![0.0; n];
-        for r in 0..n {
-            for c in 0..n {
-                let v = a[r * n + c];
-                if c == r {
-                    diag[r] = v;
-                } else if v != 0.0 {
-                    if c < r {
-                        lower[r].push((c, v));
+                let row = core::mem::take(&mut rows[r]);
+                let f = row[0].1 / piv;
+                mult[r].push((k, f));
+                // row[1..] - f · prow[1..], merged by column.
+                merged.clear();
+                let (mut i, mut j) = (1, 1);
+                while i < row.len() || j < prow.len() {
+                    let ci = row.get(i).map_or(usize::MAX, |e| e.0);
+                    let cj = prow.get(j).map_or(usize::MAX, |e| e.0);
+                    if ci < cj {
+                        merged.push(row[i]);
+                        i += 1;
+                    } else if cj < ci {
+                        merged.push((cj, -f * prow[j].1));
+                        col_rows[cj].push(r);
+                        j += 1;
                     } else {
-                        upper[r].push((c, v));
+                        let v = row[i].1 - f * prow[j].1;
+                        if v != 0.0 {
+                            merged.push((ci, v));
+                        }
+                        i += 1;
+                        j += 1;
                     }
                 }
+                rows[r] = merged.clone();
             }
+            perm.push(p);
+            diag.push(piv);
+            upper.push(prow[1..].to_vec());
         }
+        // Row perm[k] of `P B` is at position k: its multipliers name pivot
+        // columns, which are positions.
+        let lower = perm.iter().map(|&r| core::mem::take(&mut mult[r])).collect();
         Some(Self { n, lower, upper, diag, perm })
     }
 
@@ -351,35 +402,35 @@ impl DenseBase {
 #[derive(Clone)]
 enum Base<'a> {
     Tri(TriBase<'a>),
-    Dense(DenseBase),
+    Lu(LuBase),
 }
 
 impl Base<'_> {
     fn n3(&self) -> usize {
         match self {
             Self::Tri(t) => 3 * t.inv.len(),
-            Self::Dense(d) => d.n,
+            Self::Lu(d) => d.n,
         }
     }
 
     fn solve(&self, r: &[f64]) -> Vec<f64> {
         match self {
             Self::Tri(t) => t.solve(r),
-            Self::Dense(d) => d.solve(r),
+            Self::Lu(d) => d.solve(r),
         }
     }
 
     fn solve_t(&self, c: &[f64]) -> Vec<f64> {
         match self {
             Self::Tri(t) => t.solve_t(c),
-            Self::Dense(d) => d.solve_t(c),
+            Self::Lu(d) => d.solve_t(c),
         }
     }
 
     fn replace_own(&mut self, p: usize, s: usize) -> bool {
         match self {
             Self::Tri(t) => t.replace_own(p, s),
-            Self::Dense(_) => false,
+            Self::Lu(_) => false,
         }
     }
 }
@@ -519,7 +570,21 @@ fn row_vec(r: &PileRow) -> Vec<(usize, f64)> {
 /// [`PileLpError::Start`] naming the first item whose own rows do not pin
 /// it.
 pub fn solve_pile(c: &[[f64; 3]], rows: &[PileRow], max_pivots: u32) -> Result<PileSolution, PileLpError> {
-    solve_pile_from(c, rows, None, max_pivots)
+    solve_pile_from(c, rows, None, Budget { pivots: max_pivots, work: u64::MAX })
+}
+
+/// Bounds on one solve: exchanges, and work. A solve that reaches either
+/// stops at its current (feasible) point, with `optimal: false`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Budget {
+    /// Most exchanges.
+    pub pivots: u32,
+    /// Most work, in entries touched: each exchange costs the rows its
+    /// ratio test reads plus `3N × (k + 4)` for the solves and the
+    /// correction after `k` updates (a refactorisation counts the entries
+    /// of its matrix). With `work` = C × (rows + 3N) the solve is linear in
+    /// the size of its LP, whatever the input.
+    pub work: u64,
 }
 
 /// [`solve_pile`] from a given active set (`3 N` row ids, e.g. the optimum
@@ -533,7 +598,7 @@ pub fn solve_pile_from(
     c: &[[f64; 3]],
     rows: &[PileRow],
     start: Option<&[usize]>,
-    max_pivots: u32,
+    budget: Budget,
 ) -> Result<PileSolution, PileLpError> {
     // Break degeneracy: loosen row r by a tiny, fixed, row-dependent amount
     // (at most 2 pm), so no two rows meet a vertex at exactly the same
@@ -557,14 +622,8 @@ pub fn solve_pile_from(
                 (order, None, x)
             }
             None => {
-                let n3 = 3 * n;
-                let mut a = vec![0.0; n3 * n3];
-                for (p, &id) in w.iter().enumerate() {
-                    for (i, v) in row_vec(&perturbed[id]) {
-                        a[p * n3 + i] += v;
-                    }
-                }
-                let lu = DenseBase::factor(a, n3)?;
+                let a = w.iter().map(|&id| row_vec(&perturbed[id])).collect();
+                let lu = LuBase::factor(a, 3 * n)?;
                 let rhs: Vec<f64> = w.iter().map(|&id| perturbed[id].rhs).collect();
                 let x = lu.solve(&rhs);
                 (w.to_vec(), Some(lu), x)
@@ -596,7 +655,7 @@ pub fn solve_pile_from(
     };
     let rows = &perturbed[..];
     let mut base = match dense {
-        Some(lu) => Base::Dense(lu),
+        Some(lu) => Base::Lu(lu),
         None => match TriBase::from_active(rows, &w0, n) {
             Some((tri, _)) => Base::Tri(tri),
             None => return Err(PileLpError::Start(0)),
@@ -645,7 +704,9 @@ pub fn solve_pile_from(
     // 100 cards: an exactly zero pivot), the solve goes back here and
     // refactorises every SAFE_REFACTOR_INTERVAL exchanges from then on.
     let mut checkpoint = (x.clone(), active.clone(), base.clone(), degenerate, bland);
-    while pivots < max_pivots {
+    let n3 = 3 * n as u64;
+    let mut work = 0u64;
+    while pivots < budget.pivots && work < budget.work {
         if upd.len() >= refactor_at {
             // Each item back to exactly three rows of its own? Then the
             // active matrix is block-triangular again: O(N), not O(N³).
@@ -657,16 +718,14 @@ pub fn solve_pile_from(
                 checkpoint = (x.clone(), active.clone(), base.clone(), degenerate, bland);
                 continue;
             }
-            let n3 = 3 * n;
-            let mut a = vec![0.0; n3 * n3];
-            for (p, &id) in active.iter().enumerate() {
-                for (i, v) in row_vec(&rows[id]) {
-                    a[p * n3 + i] += v;
-                }
-            }
-            match DenseBase::factor(a, n3) {
+            let a: Vec<Vec<(usize, f64)>> = active.iter().map(|&id| row_vec(&rows[id])).collect();
+            let lu = LuBase::factor(a, 3 * n);
+            // Its cost follows the factors' non-zeros.
+            let nnz = lu.as_ref().map_or(0, |f| f.lower.iter().chain(&f.upper).map(Vec::len).sum::<usize>());
+            work = work.saturating_add((nnz + 3 * n) as u64);
+            match lu {
                 Some(lu) => {
-                    base = Base::Dense(lu);
+                    base = Base::Lu(lu);
                     upd = Updates::new();
                     lam = base.solve_t(&cvec);
                     checkpoint = (x.clone(), active.clone(), base.clone(), degenerate, bland);
@@ -761,6 +820,7 @@ pub fn solve_pile_from(
             }
             touched.sort_unstable();
         }
+        work = work.saturating_add(touched.len() as u64 + n3 * (upd.len() as u64 + 4));
         for &id in &touched {
             let r = &rows[id];
             if in_active[id] {

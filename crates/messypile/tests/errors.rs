@@ -125,3 +125,25 @@ fn degenerate_but_legal_inputs_lay_out() {
         }
     }
 }
+
+/// The LP work budget bounds the cost (`Config::lp_work_per_row`): starved
+/// of work, mode `believable` still returns a pile that neither intersects
+/// nor floats (the exact passes do not depend on the LP), says it is not an
+/// optimum, and does less work than with the default budget.
+#[test]
+fn a_starved_lp_budget_still_gives_a_clean_pile() {
+    use messypile::check::{measure, CONTACT_TOLERANCE_M};
+    let items = messypile::Family::Deal.generate(52, 7);
+    let full = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let starved = Config { lp_work_per_row: 1, ..Config::with_mode(Mode::Believable) };
+    let out = layout(items.clone(), &starved).unwrap();
+    let (r, rf) = (out.report.clone().unwrap(), full.report.clone().unwrap());
+    assert!(rf.optimal, "the default budget solves a 52-card deal: {rf:?}");
+    assert!(!r.optimal, "{r:?}");
+    assert!(r.pivots < rf.pivots, "starved {} pivots, default {}", r.pivots, rf.pivots);
+    let poses: Vec<messypile::Pose3> = out.poses().collect();
+    assert!(poses.iter().all(|p| p.is_finite()));
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6, "penetration {}", m.max_penetration);
+    assert!(m.max_drop <= CONTACT_TOLERANCE_M, "drop {}", m.max_drop);
+}
