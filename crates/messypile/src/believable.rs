@@ -34,12 +34,13 @@
 //! placed between them is implied by that item's own rows. Connected
 //! components of the overlap graph are solved as separate LPs.
 
-use crate::check::{overlapping_pairs, separation, Obb};
+use crate::check::{separation, Obb};
 use crate::geom::{Plane, Pose3, Vec2, Vec3};
 use crate::item::Item;
 use crate::layout::{pose_on_plane, Config};
 use crate::pile_lp::{solve_pile_from, Budget, PileRow};
 use crate::polygon::{convex_hull_indices, ConvexPolygon};
+use crate::spatial::{Bounds2, Grid};
 
 /// Step of the central differences on the slopes (dimensionless): the
 /// truncation error is O(step²) ≈ 1e-12 relative, the rounding error
@@ -327,14 +328,18 @@ fn build_rows(items: &[Item], th: &[Theta], trust: &[f64], rows: &mut Vec<PileRo
     kinds.clear();
     let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t)).collect();
     // Candidate pairs: overlapping bounds of the shadows.
-    let boxes: Vec<Obb> = items.iter().zip(th).map(|(it, &t)| Obb::new(it, pose_of(it, t))).collect();
-    let flat: Vec<Obb> = boxes.iter().map(|b| Obb { center: Vec3::new(b.center.x, 0.0, b.center.z), ..*b }).collect();
-    // Heights do not matter for "overlap in the table plane": use the boxes
-    // moved to y = 0 and an infinite vertical margin via the y test below.
-    let mut below: Vec<Vec<usize>> = vec![Vec::new(); items.len()];
-    for (i, j) in overlapping_pairs(&flat, 0.0) {
-        below[j].push(i);
-    }
+    // Heights do not matter for "overlap in the table plane": the boxes'
+    // bounds in x and z, streamed most recent first by a grid (memory O(N);
+    // the pair lists it replaces were 1.2 GB for a 10 000-card stack).
+    let bounds: Vec<Bounds2> = items
+        .iter()
+        .zip(th)
+        .map(|(it, &t)| {
+            let (lo, hi) = Obb::new(it, pose_of(it, t)).aabb();
+            (lo.xz(), hi.xz())
+        })
+        .collect();
+    let grid = Grid::new(&bounds);
     let mut reach_sum = 0.0;
     for (j, item) in items.iter().enumerate() {
         // Table: every bottom corner above y = 0.
@@ -369,15 +374,11 @@ fn build_rows(items: &[Item], th: &[Theta], trust: &[f64], rows: &mut Vec<PileRo
         // where they show through (the rest is implied, point by point, by
         // the items in between). A conservative superset when the piece
         // budget runs out.
-        below[j].sort_unstable_by(|a, b| b.cmp(a));
         let mut uncovered: Vec<ConvexPolygon> = vec![sj];
         let mut pair_points: Vec<(usize, usize, Vec2)> = Vec::new();
         let mut next: Vec<ConvexPolygon> = Vec::new();
-        for &i in &below[j] {
-            if uncovered.is_empty() {
-                break;
-            }
-            let Some(si) = fs[i].shadow else { continue };
+        grid.earlier(&bounds, j, |i| {
+            let Some(si) = fs[i].shadow else { return true };
             // Visible through some uncovered piece? Then i can hold j up:
             // rows at the corners of the face cells over their whole
             // overlap (cutting them to the pieces would only add
@@ -412,7 +413,7 @@ fn build_rows(items: &[Item], th: &[Theta], trust: &[f64], rows: &mut Vec<PileRo
                 }
             }
             if !touched || uncovered.len() > MAX_UNCOVERED_PIECES {
-                continue;
+                return true;
             }
             next.clear();
             for piece in &uncovered {
@@ -425,7 +426,9 @@ fn build_rows(items: &[Item], th: &[Theta], trust: &[f64], rows: &mut Vec<PileRo
             let min_area = MIN_PIECE_FRACTION * sj.area();
             next.retain(|p| p.area() >= min_area);
             core::mem::swap(&mut uncovered, &mut next);
-        }
+            // Covered: nothing further down can hold j up.
+            !uncovered.is_empty()
+        });
     }
 }
 
@@ -560,8 +563,11 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let mut kinds = Vec::new();
     let mut report = BelievableReport::default();
     let mut forces = Vec::new();
-    // The flat start: finite, every overlap penalised.
-    let mut current_merit = merit(items, &th);
+    // The flat start's merit (finite, every overlap penalised) is only
+    // needed if round 0's LP is not solved; it is computed then, because
+    // it is the costliest merit there is: in an aligned stack every item
+    // starts coinciding with every other (2 000 cards: 2 million pairs).
+    let mut current_merit: Option<f64> = None;
     let mut best: Snapshot = (f64::INFINITY, Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut prev_active: Vec<RowKind> = Vec::new();
     let mut prev_up: Vec<usize> = Vec::new();
@@ -604,7 +610,9 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         // judged by the same merit, but never widens a trust region.
         let cand_merit = merit(items, &cand);
         let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).fold(0.0, f64::max);
-        if (iter == 0 && round.optimal) || cand_merit <= current_merit + slack {
+        let accept = (iter == 0 && round.optimal)
+            || cand_merit <= *current_merit.get_or_insert_with(|| merit(items, &th)) + slack;
+        if accept {
             for j in 0..n {
                 let d = round.delta[j];
                 // Grow a trust region its step ran into.
@@ -612,10 +620,10 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
                     trust[j] = (trust[j] * 2.0).min(MAX_TRUST_REGION);
                 }
             }
-            let gain = current_merit - cand_merit;
+            let gain = current_merit.map_or(f64::INFINITY, |m| m - cand_merit);
             th = cand;
-            current_merit = cand_merit;
-            best = (current_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
+            current_merit = Some(cand_merit);
+            best = (cand_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
             // The report describes the state returned: was its LP solved?
             report.optimal = round.optimal;
             if iter > 0 && round.optimal && biggest < CONVERGED_STEP {
@@ -675,11 +683,11 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
 /// other items or the table).
 fn merit(items: &[Item], th: &[Theta]) -> f64 {
     let poses: Vec<Pose3> = items.iter().zip(th).map(|(it, &t)| pose_of(it, t)).collect();
-    let m = crate::check::measure(items, &poses);
+    let m = crate::check::penetrations(items, &poses);
     items
         .iter()
         .zip(&poses)
-        .zip(&m.items)
+        .zip(&m)
         .map(|((it, p), im)| {
             it.mass * (p.transform_point(it.bbox.center()).y + PENETRATION_PENALTY * (im.penetration + im.below_table))
         })
@@ -733,12 +741,22 @@ fn settle_down(items: &[Item], poses: &mut [Pose3]) -> f64 {
                 continue;
             }
             let (lo_j, hi_j) = boxes[j].aabb();
-            for (i, bi) in boxes.iter().enumerate() {
+            // Most recent first: what j rests on is usually just below it
+            // in the order, and once the drop is within the tolerance j
+            // stays. A box whose top is `gap` below j's bottom stops it no
+            // sooner than `gap`. (The minimum is the same in any order.)
+            for (i, bi) in boxes.iter().enumerate().rev() {
+                if drop <= SETTLE_TOLERANCE_M {
+                    break;
+                }
                 if i == j {
                     continue;
                 }
                 let (lo_i, hi_i) = bi.aabb();
                 if lo_i.x > hi_j.x || lo_j.x > hi_i.x || lo_i.z > hi_j.z || lo_j.z > hi_i.z || lo_i.y > hi_j.y {
+                    continue;
+                }
+                if lo_j.y - hi_i.y >= drop {
                     continue;
                 }
                 if let Some(t) = crate::check::drop_onto(&boxes[j], bi) {

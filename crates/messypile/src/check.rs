@@ -390,12 +390,19 @@ pub fn boxes(items: &[Item], poses: &[Pose3]) -> Vec<Obb> {
     items.iter().zip(poses).map(|(i, &p)| Obb::new(i, p)).collect()
 }
 
-/// Measures a pile: penetration, below-table, drop and tilt, per item and
-/// in all. Pairs are pruned by bounds first, so the cost follows the
-/// overlaps.
+/// Per item, its deepest penetration into another item and how far it is
+/// below the table — the part of [`measure`] that needs no drop distances
+/// (mode `believable` weighs every candidate pose by it). O(N + pairs whose
+/// boxes' bounds meet).
 #[must_use]
-pub fn measure(items: &[Item], poses: &[Pose3]) -> Measures {
-    let b = boxes(items, poses);
+pub fn penetrations(items: &[Item], poses: &[Pose3]) -> Vec<ItemMeasures> {
+    intersections(&boxes(items, poses), poses, &mut Measures::default())
+}
+
+/// Penetration, depth below the table and tilt of each box; the deepest
+/// pair into `m`. Drops are set to the height above the table (to be
+/// lowered by [`measure`]).
+fn intersections(b: &[Obb], poses: &[Pose3], m: &mut Measures) -> Vec<ItemMeasures> {
     let mut per: Vec<ItemMeasures> = b
         .iter()
         .zip(poses)
@@ -404,8 +411,7 @@ pub fn measure(items: &[Item], poses: &[Pose3]) -> Measures {
             ItemMeasures { penetration: 0.0, below_table: (-lowest).max(0.0), drop: lowest.max(0.0), tilt: p.tilt() }
         })
         .collect();
-    let mut m = Measures::default();
-    for (i, j) in overlapping_pairs(&b, 0.0) {
+    for (i, j) in overlapping_pairs(b, 0.0) {
         let p = penetration(&b[i], &b[j]);
         if p > 0.0 {
             per[i].penetration = per[i].penetration.max(p);
@@ -416,6 +422,17 @@ pub fn measure(items: &[Item], poses: &[Pose3]) -> Measures {
             }
         }
     }
+    per
+}
+
+/// Measures a pile: penetration, below-table, drop and tilt, per item and
+/// in all. Pairs are pruned by bounds first, so the cost follows the
+/// overlaps.
+#[must_use]
+pub fn measure(items: &[Item], poses: &[Pose3]) -> Measures {
+    let b = boxes(items, poses);
+    let mut m = Measures::default();
+    let mut per = intersections(&b, poses, &mut m);
     // Drop: only boxes whose footprint bounds overlap and that reach below
     // the falling box's top can stop it.
     let bounds: Vec<(Vec3, Vec3)> = b.iter().map(Obb::aabb).collect();

@@ -13,6 +13,7 @@ use crate::geom::{Plane, Pose2, Pose3, Quat, Vec2, Vec3};
 use crate::item::{Item, Pile};
 use crate::mass::{footprint_polygon, seed_centers_of_mass, SeedMassParams};
 use crate::polygon::ConvexPolygon;
+use crate::spatial::Grid;
 use crate::support::{BoundedConvexHull, Support, SupportSearch};
 
 /// Which solver lays the pile out.
@@ -288,33 +289,57 @@ fn layout_seed(items: &[Item], config: &Config) -> Layout {
     // later items whose footprint bounds meet its own (for the centres of
     // mass). Supersets of what the exact tests keep, in ascending order, so
     // the points and weights come in the same order as without it.
-    let (below, centers) = if config.spatial_index {
+    // Streamed from grids, one item at a time: memory O(N), where lists of
+    // every pair took 1.5 GB for a 10 000-card stack.
+    let index = config.spatial_index.then(|| {
         let reach: Vec<_> = items.iter().map(crate::spatial::reach_bounds).collect();
-        let (below, _) = crate::spatial::neighbours(&reach);
+        let grid = Grid::new(&reach);
+        (reach, grid)
+    });
+    let centers = if config.spatial_index {
         let polys: Vec<Option<ConvexPolygon>> = items.iter().map(footprint_polygon).collect();
         let foot: Vec<_> = polys
             .iter()
-            .zip(&reach)
-            .map(|(p, r)| p.as_ref().map_or(*r, |p| crate::spatial::polygon_bounds(p.corners())))
+            .zip(items)
+            .map(|(p, it)| {
+                p.as_ref()
+                    .map_or_else(|| crate::spatial::reach_bounds(it), |p| crate::spatial::polygon_bounds(p.corners()))
+            })
             .collect();
-        let (_, above) = crate::spatial::neighbours(&foot);
-        let centers = crate::mass::seed_centers_of_mass_with(items, config.seed_mass, |i, out| {
+        let grid = Grid::new(&foot);
+        crate::mass::seed_centers_of_mass_with(items, config.seed_mass, |i, out| {
             if let Some(pi) = &polys[i] {
-                out.extend(above[i].iter().copied().filter(|&j| polys[j].as_ref().is_some_and(|pj| pi.overlaps(pj))));
+                grid.later(&foot, i, |j| {
+                    if polys[j].as_ref().is_some_and(|pj| pi.overlaps(pj)) {
+                        out.push(j);
+                    }
+                    true
+                });
             }
-        });
-        (Some(below), centers)
+        })
     } else {
-        (None, seed_centers_of_mass(items, config.seed_mass))
+        seed_centers_of_mass(items, config.seed_mass)
     };
+    let mut below: Vec<usize> = Vec::new();
     let mut results: Vec<ItemResult> = Vec::with_capacity(items.len());
     let mut tops: Vec<Option<(ConvexPolygon, Plane)>> = Vec::with_capacity(items.len());
     let mut hull: Option<BoundedConvexHull> = None;
-    for (index, item) in items.iter().enumerate() {
-        let c = centers[index];
-        let candidates = below.as_ref().map(|b| b[index].as_slice());
+    for (item_index, item) in items.iter().enumerate() {
+        let c = centers[item_index];
+        let candidates = match &index {
+            Some((reach, grid)) => {
+                below.clear();
+                grid.earlier(reach, item_index, |i| {
+                    below.push(i);
+                    true
+                });
+                below.reverse();
+                Some(below.as_slice())
+            }
+            None => None,
+        };
         // Item 0, and items no earlier top face overlaps, lie flat.
-        let result = if index > 0 && fill_seed_hull(&mut hull, item, &tops, candidates) {
+        let result = if item_index > 0 && fill_seed_hull(&mut hull, item, &tops, candidates) {
             let search = hull.as_ref().map_or(TABLE_SEARCH, |h| h.find_support_plane(c));
             let pose = pose_on_plane(item.pose, item.bbox.min.y, search.support.plane());
             ItemResult { pose, center_of_mass: c, search: Some(search), contacts: Vec::new() }

@@ -99,6 +99,114 @@ pub fn neighbours(bounds: &[Bounds2]) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
     (below, above)
 }
 
+/// A uniform grid over the table plane whose cells are as large as the
+/// largest bounds, so each item lies in at most 2 × 2 cells: memory O(N).
+/// Its queries stream the items overlapping a given one, earlier ones most
+/// recent first or later ones in order, so a caller that stops early (mode
+/// `believable` stops once an item's shadow is covered) does work that
+/// follows what it uses, not the pairs: an aligned stack of 10 000 cards
+/// has 50 million. The cells are a sorted array searched by bisection
+/// (no hashing, so nothing depends on a hash order).
+#[derive(Clone, Debug)]
+pub struct Grid {
+    cell: f64,
+    /// Occupied cells, sorted.
+    keys: Vec<(i64, i64)>,
+    /// Cell `k`'s items are `items[start[k]..start[k + 1]]`, ascending.
+    start: Vec<usize>,
+    items: Vec<usize>,
+}
+
+impl Grid {
+    /// The grid of `bounds` (items in index order).
+    #[must_use]
+    pub fn new(bounds: &[Bounds2]) -> Self {
+        let cell = bounds.iter().fold(0.0f64, |m, (lo, hi)| m.max(hi.x - lo.x).max(hi.z - lo.z)).max(f64::MIN_POSITIVE);
+        let mut g = Self { cell, keys: Vec::new(), start: Vec::new(), items: Vec::new() };
+        let mut entries: Vec<((i64, i64), usize)> = Vec::with_capacity(4 * bounds.len());
+        for (i, b) in bounds.iter().enumerate() {
+            let ((x0, z0), (x1, z1)) = g.span(b);
+            for cx in x0..=x1 {
+                for cz in z0..=z1 {
+                    entries.push(((cx, cz), i));
+                }
+            }
+        }
+        entries.sort_unstable();
+        for (k, &(key, i)) in entries.iter().enumerate() {
+            if k == 0 || entries[k - 1].0 != key {
+                g.keys.push(key);
+                g.start.push(k);
+            }
+            g.items.push(i);
+        }
+        g.start.push(entries.len());
+        g
+    }
+
+    fn cell_items(&self, key: (i64, i64)) -> Option<&[usize]> {
+        let k = self.keys.binary_search(&key).ok()?;
+        Some(&self.items[self.start[k]..self.start[k + 1]])
+    }
+
+    fn span(&self, (lo, hi): &Bounds2) -> ((i64, i64), (i64, i64)) {
+        // |coordinates| ≤ 1e7 m (validated) and cells ≥ the largest item:
+        // the cell indices are far inside i64 (the casts saturate anyway).
+        let c = |v: f64| libm::floor(v / self.cell) as i64;
+        ((c(lo.x), c(lo.z)), (c(hi.x), c(hi.z)))
+    }
+
+    /// Calls `f(i)` for every `i < j` whose bounds overlap or touch those of
+    /// `j`, in descending order, until `f` returns false.
+    pub fn earlier(&self, bounds: &[Bounds2], j: usize, f: impl FnMut(usize) -> bool) {
+        self.stream(bounds, j, false, f);
+    }
+
+    /// Calls `f(i)` for every `i > j` whose bounds overlap or touch those of
+    /// `j`, in ascending order, until `f` returns false.
+    pub fn later(&self, bounds: &[Bounds2], j: usize, f: impl FnMut(usize) -> bool) {
+        self.stream(bounds, j, true, f);
+    }
+
+    /// The merge of the cells' index lists under `j`'s bounds, away from `j`
+    /// (up: ascending past `j`; down: descending below it), deduplicated
+    /// (cells share items) and filtered by the exact bounds test.
+    fn stream(&self, bounds: &[Bounds2], j: usize, up: bool, mut f: impl FnMut(usize) -> bool) {
+        let ((x0, z0), (x1, z1)) = self.span(&bounds[j]);
+        // One cursor per cell: up, the next index to read; down, one past it.
+        let mut cursors: Vec<(&[usize], usize)> = Vec::with_capacity(4);
+        for cx in x0..=x1 {
+            for cz in z0..=z1 {
+                if let Some(list) = self.cell_items((cx, cz)) {
+                    let at = if up { list.partition_point(|&i| i <= j) } else { list.partition_point(|&i| i < j) };
+                    cursors.push((list, at));
+                }
+            }
+        }
+        let (lo_j, hi_j) = bounds[j];
+        loop {
+            let head = |&(list, at): &(&[usize], usize)| {
+                if up {
+                    list.get(at).copied()
+                } else {
+                    at.checked_sub(1).map(|k| list[k])
+                }
+            };
+            let next = cursors.iter().filter_map(head).reduce(|a, b| if up { a.min(b) } else { a.max(b) });
+            let Some(i) = next else { return };
+            for c in &mut cursors {
+                if head(c) == Some(i) {
+                    c.1 = if up { c.1 + 1 } else { c.1 - 1 };
+                }
+            }
+            let (lo_i, hi_i) = bounds[i];
+            if lo_i.x <= hi_j.x && lo_j.x <= hi_i.x && lo_i.z <= hi_j.z && lo_j.z <= hi_i.z && !f(i) {
+                return;
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -126,5 +234,51 @@ mod tests {
         let (below, above) = neighbours(&bounds);
         assert_eq!(below[3], vec![0, 1, 2]);
         assert_eq!(above[0], vec![1, 2, 3]);
+    }
+
+    #[test]
+    fn grid_streams_the_same_pairs_most_recent_first() {
+        // A small deterministic scatter, sizes 0.05–0.2 and one big item.
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut bounds: Vec<Bounds2> = (0..200)
+            .map(|_| {
+                let (x, z, w) = (next() - 0.5, next() - 0.5, 0.05 + 0.15 * next());
+                b(x, z, x + w, z + 0.8 * w)
+            })
+            .collect();
+        bounds.push(b(-0.2, -0.2, 0.3, 0.3));
+        bounds.push(b(1.0, 1.0, 1.1, 1.1)); // touches none
+        bounds.push(b(0.3, 0.3, 0.4, 0.4)); // touches the big one at a corner
+        let (below, above) = neighbours(&bounds);
+        let grid = Grid::new(&bounds);
+        for j in 0..bounds.len() {
+            let mut got = Vec::new();
+            grid.earlier(&bounds, j, |i| {
+                got.push(i);
+                true
+            });
+            let mut want = below[j].clone();
+            want.reverse();
+            assert_eq!(got, want, "item {j}");
+            let mut got = Vec::new();
+            grid.later(&bounds, j, |i| {
+                got.push(i);
+                true
+            });
+            assert_eq!(got, above[j], "item {j}");
+        }
+        // Stopping early stops.
+        let mut seen = 0;
+        grid.earlier(&bounds, 202, |_| {
+            seen += 1;
+            false
+        });
+        assert_eq!(seen, 1);
     }
 }
