@@ -46,6 +46,12 @@ use crate::tolerance::{SEED_ABOVE_PLANE_M, SEED_CORNER_MATCH_M};
 /// typically needs fewer than 10 steps.
 pub const MAX_DESCENT_STEPS_PER_POINT: usize = 4;
 
+/// And at most this many in all, whatever the number of points: each step
+/// scans the points, so a bound per point would make one item's descent
+/// quadratic in its points (an item on N earlier ones has up to 8 N), the
+/// seed layout cubic in N. With it the layout is O(N²) in the worst case.
+pub const MAX_DESCENT_STEPS: usize = 1024;
+
 /// What an item rests on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Support {
@@ -230,7 +236,7 @@ pub fn find_support_plane(boundary: &[Vec2], points: &[Vec3], c: Vec2) -> Suppor
     let Some(mut plane) = plane_of(points, tri) else {
         return SupportSearch { converged: false, ..table };
     };
-    let max_steps = 16 + MAX_DESCENT_STEPS_PER_POINT * points.len();
+    let max_steps = (16 + MAX_DESCENT_STEPS_PER_POINT * points.len()).min(MAX_DESCENT_STEPS);
     let mut active: Vec<usize> = (0..points.len()).collect();
     let mut above: Vec<usize> = Vec::new();
     let mut active_is_all = true;

@@ -110,6 +110,7 @@ fn degenerate_but_legal_inputs_lay_out() {
             ],
         ),
         ("a 1 000-card aligned stack", (0..1000).map(|i| card(&format!("s{i}"))).collect()),
+        ("a 10 000-card aligned stack", (0..10_000).map(|i| card(&format!("s{i}"))).collect()),
     ];
     for (name, items) in cases {
         for mode in Mode::ALL {
@@ -118,9 +119,13 @@ fn degenerate_but_legal_inputs_lay_out() {
                 assert!(p.is_finite() && p.position.y > 0.0, "{name}, {mode}, item {k}: {p:?}");
             }
             // An aligned stack is exactly a stack: item k at (k + ½) T.
-            if name.starts_with("a 1 000") {
+            if name.ends_with("aligned stack") {
+                let n = out.items.len() as f64;
                 let top = out.items.last().unwrap().pose.position.y;
-                assert!((top - 999.5 * 0.0003).abs() < 1e-9, "{name}, {mode}: top at {top}");
+                // Rounding grows with the height: measured 4.3e-9 m at the
+                // top of 10 000 in believable, 1.2e-12 m in seed.
+                let tol = if n > 1000.0 { 1e-8 } else { 1e-9 };
+                assert!((top - (n - 0.5) * 0.0003).abs() < tol, "{name}, {mode}: top at {top}");
             }
         }
     }
