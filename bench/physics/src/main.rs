@@ -18,12 +18,17 @@ use std::time::Instant;
 fn world(stiff: bool) -> PhysicsWorld {
     let mut w = PhysicsWorld::default();
     if stiff {
-        // Stiff enough to keep a deck's height (issue 5): 128 substeps of a
-        // 60 Hz frame, 2 kHz contacts, errors allowed on the card's scale.
+        // Stiff enough to keep a deck's height (issue 5): 128 solver
+        // substeps per 60 Hz step, 2 kHz contacts (dynamic and static),
+        // tolerances on a card's scale (the defaults allow 5 mm of
+        // uncorrected penetration at a length unit of 1 m).
         let p = &mut w.integration_parameters;
-        p.dt = 1.0 / (60.0 * 128.0);
-        p.contact_softness.natural_frequency = 2000.0;
-        p.length_unit = 0.001;
+        let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
+        p.dt = (1.0 / env("RAPIER_HZ", 60.0)) as f32;
+        p.num_solver_iterations = env("RAPIER_ITERS", 128.0) as usize;
+        p.contact_softness.natural_frequency = env("RAPIER_FREQ", 2000.0) as f32;
+        p.static_contact_softness.natural_frequency = env("RAPIER_FREQ", 2000.0) as f32;
+        p.length_unit = env("RAPIER_UNIT", 0.001) as f32;
     }
     w.insert(
         RigidBodyBuilder::fixed().translation(Vector::new(0.0, -0.05, 0.0)),

@@ -34,6 +34,15 @@ enum Command {
         /// Solver: `seed` (the TabletopKit sample). Overrides the scene's `mode`.
         #[arg(long)]
         mode: Option<String>,
+        /// Friction coefficient μ ≥ 0 (mode `believable` reports items tilted past atan μ).
+        #[arg(long, default_value_t = messypile::layout::DEFAULT_FRICTION, allow_negative_numbers = true)]
+        friction: f64,
+        /// Most rounds of mode `believable`'s sequential LP (≥ 1).
+        #[arg(long, default_value_t = messypile::layout::DEFAULT_MAX_ITERATIONS)]
+        max_iterations: u32,
+        /// Work of each LP round of mode `believable`, per row of its LP (≥ 1): lower caps the cost.
+        #[arg(long, default_value_t = messypile::layout::DEFAULT_LP_WORK_PER_ROW)]
+        lp_work_per_row: u32,
         /// Scene file, or `-` for stdin.
         file: Option<PathBuf>,
     },
@@ -187,14 +196,24 @@ fn parse_family(name: &str) -> Result<Family, Failure> {
 
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
-        Command::Layout { mode, file } => {
+        Command::Layout { mode, friction, max_iterations, lp_work_per_row, file } => {
+            if !(friction.is_finite() && friction >= 0.0) {
+                return Err(Failure::Input(format!("option --friction: {friction} is not a finite number ≥ 0")));
+            }
+            if max_iterations == 0 {
+                return Err(Failure::Input("option --max-iterations: must be at least 1".to_string()));
+            }
+            if lp_work_per_row == 0 {
+                return Err(Failure::Input("option --lp-work-per-row: must be at least 1".to_string()));
+            }
             let text = read_input(file.as_ref())?;
             let scene = read_scene(&text)?;
             let mode = match mode {
                 Some(m) => parse_mode(&m)?,
                 None => scene.mode.unwrap_or_default(),
             };
-            let out = layout_pile(&scene.pile, &Config::with_mode(mode));
+            let config = Config { friction, max_iterations, lp_work_per_row, ..Config::with_mode(mode) };
+            let out = layout_pile(&scene.pile, &config);
             Ok(write_layout(&scene.pile, &out))
         }
         Command::Deal { family, count, seed } => {
@@ -332,7 +351,21 @@ fn run(cli: Cli) -> Result<String, Failure> {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // Help and version go to stdout as clap writes them; a usage error
+        // is bad input like any other: one line on stderr, exit 2.
+        Err(e) if !e.use_stderr() => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            let text = e.to_string();
+            let first = text.lines().next().unwrap_or("bad arguments");
+            eprintln!("messypile: {first} (see messypile --help)");
+            return ExitCode::from(2);
+        }
+    };
     match run(cli) {
         Ok(out) => {
             let mut stdout = std::io::stdout().lock();

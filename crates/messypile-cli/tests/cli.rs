@@ -231,3 +231,45 @@ fn arrange_then_layout_is_a_pipeline() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("unknown arrangement \"pyramid\""));
 }
+
+#[test]
+fn layout_solver_options_are_checked_and_used() {
+    let scene = data("lean.scene.json");
+    for (args, message) in [
+        (["--friction", "-0.5"], "option --friction: -0.5 is not a finite number ≥ 0"),
+        (["--friction", "NaN"], "option --friction: NaN is not a finite number ≥ 0"),
+        (["--max-iterations", "0"], "option --max-iterations: must be at least 1"),
+        (["--lp-work-per-row", "0"], "option --lp-work-per-row: must be at least 1"),
+    ] {
+        let out = bin().arg("layout").args(args).arg(&scene).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(message), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+    }
+    // The options reach the solver: one SLP round gives other poses than
+    // the default 24 on a pile that needs several.
+    let deal = bin().args(["deal", "--count", "30"]).output().unwrap();
+    let text = String::from_utf8(deal.stdout).unwrap();
+    let full = run_stdin(&["layout", "--mode", "believable"], &text);
+    let one = run_stdin(&["layout", "--mode", "believable", "--max-iterations", "1"], &text);
+    assert!(full.status.success() && one.status.success());
+    assert_ne!(full.stdout, one.stdout);
+    let default = run_stdin(&["layout", "--mode", "believable", "--friction", "0.5", "--max-iterations", "24"], &text);
+    assert_eq!(full.stdout, default.stdout, "explicit defaults change nothing");
+}
+
+#[test]
+fn usage_errors_are_one_line_exit_2() {
+    for args in [&["layout", "--no-such-flag"][..], &["frobnicate"], &["deal", "--count", "many"]] {
+        let out = bin().args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("messypile: error: "), "{args:?}: {err}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+    }
+    let help = bin().arg("--help").output().unwrap();
+    assert!(help.status.success() && !help.stdout.is_empty());
+}
