@@ -108,6 +108,12 @@ pub struct BelievableReport {
     /// The largest distance the settling pass lowered an item that the
     /// linearisation had left hanging, metres (0 for a converged pile).
     pub max_settle: f64,
+    /// Items that the returned round's LP held up partly by a trust-region
+    /// bound on their slopes rather than by contacts (a bound's multiplier
+    /// above 10⁻⁹ of the item's weight): the SLP stopped before they came
+    /// to rest, so they are not in static equilibrium even in its model
+    /// (0 when every item is held by contacts alone).
+    pub unsettled: u32,
 }
 
 /// The parameters θ = (a, b, e) of one item.
@@ -657,6 +663,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     report.max_settle = settle_down(items, &mut poses);
     // Forces per item, from the last round's multipliers.
     let mut per: Vec<Vec<ContactForce>> = vec![Vec::new(); n];
+    let mut held = vec![false; n];
     for (id, l) in forces {
         if !(l > 0.0) {
             continue;
@@ -672,7 +679,12 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
                     .height_at(point);
                 per[r.up].push(ContactForce { below: Some(below), point: point.with_y(y), force: l });
             }
-            RowKind::Bound(_) => {}
+            RowKind::Bound(_) => {
+                if l > UNSETTLED_FORCE * items[r.up].mass && !held[r.up] {
+                    held[r.up] = true;
+                    report.unsettled += 1;
+                }
+            }
         }
     }
     (poses, per, report)
@@ -693,6 +705,10 @@ fn merit(items: &[Item], th: &[Theta]) -> f64 {
         })
         .sum()
 }
+
+/// A trust-region bound whose multiplier exceeds this fraction of the
+/// item's weight holds the item up ([`BelievableReport::unsettled`]).
+pub const UNSETTLED_FORCE: f64 = 1e-9;
 
 /// Weight of exact penetration against height in the merit function
 /// (dimensionless): a micrometre of overlap costs like 0.1 mm of height.

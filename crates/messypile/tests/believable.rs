@@ -293,3 +293,19 @@ fn fuzz_tiny_item_wedged_under_a_tilted_block() {
     ]);
     assert_believable_clean(&items);
 }
+
+/// On card piles the SLP ends with every item held by contacts alone: no
+/// trust-region bound carries any load (`BelievableReport::unsettled`).
+/// (On thick piles it does not yet: side faces meeting side faces would
+/// need horizontal contact forces, which the model of fixed 2D poses has
+/// not got — see the README.)
+#[test]
+fn card_piles_come_to_rest_on_contacts_alone() {
+    for family in [Family::Deal, Family::Scatter, Family::Stack, Family::Fan, Family::Mixed] {
+        for seed in [1, 2] {
+            let out = layout(family.generate(52, seed), &Config::with_mode(Mode::Believable)).unwrap();
+            let r = out.report.unwrap();
+            assert_eq!(r.unsettled, 0, "{} seed {seed}: {r:?}", family.name());
+        }
+    }
+}
