@@ -231,7 +231,8 @@ function updateHud(): void {
     `layout ${lastMs.toFixed(1)} ms` + (last?.report.mode === 'believable' ? `   rounds ${last.report.iterations}` : ''),
     `max tilt ${c ? deg(c.maxTilt) : '0.00'}°   mean ${c ? deg(c.meanTilt) : '0.00'}°`,
     `penetration ${pen.toFixed(1)} µm   floating ${c ? c.floating : 0}` +
-      (last && last.report.pastFriction > 0 ? `   past friction ${last.report.pastFriction}` : ''),
+      (last && last.report.pastFriction > 0 ? `   past friction ${last.report.pastFriction}` : '') +
+      (last && last.report.unsettled > 0 ? `   unsettled ${last.report.unsettled}` : ''),
   ];
   hud.innerHTML = lines
     .map((l, k) => (k === 3 && pen > 1 ? `<span class="bad">${l}</span>` : l))

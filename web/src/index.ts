@@ -116,6 +116,11 @@ export interface LayoutReport {
   rows: number;
   maxSettle: number;
   pastFriction: number;
+  /**
+   * Mode believable: items its last LP held up by a trust-region bound
+   * rather than by contacts — not yet at rest (0 on card piles).
+   */
+  unsettled: number;
 }
 
 /** The result of {@link layoutPile}. */
@@ -471,6 +476,7 @@ export class Messypile {
       rows: r[6]!,
       maxSettle: r[7]!,
       pastFriction: r[8]!,
+      unsettled: r[9]!,
     };
     return { poses, items: details, contacts, report };
   }

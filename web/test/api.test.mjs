@@ -58,6 +58,8 @@ for (const mode of ['seed', 'believable']) {
     const out = mp.layoutPile(items, { mode });
     assert.equal(out.poses.length, 52);
     assert.equal(out.report.mode, mode);
+    // A dealt card pile comes to rest on contacts alone.
+    assert.equal(out.report.unsettled, 0);
     nat.items.forEach((it, i) => {
       for (let k = 0; k < 3; k++) sameBits(out.poses[i].position[k], it.position[k], `item ${i} position[${k}]`);
       for (let k = 0; k < 4; k++) sameBits(out.poses[i].quaternion[k], it.rotation[k], `item ${i} rotation[${k}]`);
@@ -189,4 +191,12 @@ test('bad options and bad poses raise typed errors', () => {
   fail(() => mp.layoutPile(new Array(100_001).fill(0).map((_, i) => card({ id: `c${i}` }))), 'too_many_items', 'items');
   // After an error the module still works.
   assert.equal(mp.layoutPile(items).poses.length, 1);
+});
+
+test('mode believable reports the items not yet at rest (thick pile, seed 1)', () => {
+  // Natively `messypile deal --family thick --count 52` (seed 1) leaves 17
+  // items held by trust-region bounds; the module must say the same.
+  const items = mp.scene('thick', 52, 1);
+  const out = mp.layoutPile(items, { mode: 'believable' });
+  assert.equal(out.report.unsettled, 17);
 });

@@ -4,9 +4,10 @@
 //!
 //! Each case is `Family::generate(N, 1)` laid out from scratch: repeated
 //! until 0.5 s have passed (at most 5 runs), the median printed. A count is
-//! not run (and says so) when the previous one's time, scaled
-//! quadratically, exceeds 4 × the budget (`MESSYPILE_SCALE_BUDGET_S`,
-//! default 30 s); nothing is extrapolated into the table.
+//! not run (and says so) when the previous one's time, scaled by the count
+//! ratio to the power of the steepest slope seen so far (at least 2),
+//! exceeds 4 × the budget (`MESSYPILE_SCALE_BUDGET_S`, default 30 s);
+//! nothing is extrapolated into the table.
 //! Prints one Markdown table per mode with the local log-log slope
 //! `log(t₂/t₁) / log(N₂/N₁)` between neighbouring counts (1: linear, 2:
 //! quadratic) and t(10 000) / t(1 000).
@@ -56,11 +57,20 @@ fn main() {
         for family in Family::ALL {
             let mut times: Vec<Option<f64>> = Vec::new();
             let mut prev: Option<(usize, f64)> = None;
+            let mut slope = 2.0f64;
             for &n in &COUNTS {
-                let skip = prev.is_some_and(|(m, t)| t * (n as f64 / m as f64).powi(2) > 4.0 * budget);
+                let skip = prev.is_some_and(|(m, t)| t * (n as f64 / m as f64).powf(slope) > 4.0 * budget);
                 match Pile::new(family.generate(n, 1)) {
                     Ok(pile) if !skip => {
                         let t = median_seconds(&pile, &config);
+                        // Predict the next count with the steeper of the
+                        // local slope and 2 (a believable deal went from
+                        // 15 ms at 52 to 3 s at 200: slope 3.9).
+                        if let Some((m, tm)) = prev {
+                            if t > 1e-3 {
+                                slope = slope.max((t / tm).ln() / (n as f64 / m as f64).ln());
+                            }
+                        }
                         prev = Some((n, t));
                         times.push(Some(t));
                     }
