@@ -182,6 +182,8 @@ pub fn run_report(plan: &ReportPlan) -> String {
             }
         }
     }
-    let _ = writeln!(s, "\n{total_piles} piles per mode; seed {}.", plan.seed);
+    // Every mode lays out the same piles.
+    let per_mode = total_piles / plan.modes.len().max(1);
+    let _ = writeln!(s, "\n{per_mode} piles per mode ({total_piles} layouts); seed {}.", plan.seed);
     s
 }

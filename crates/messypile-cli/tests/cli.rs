@@ -212,6 +212,8 @@ fn report_prints_a_row_per_family_count_and_mode() {
     let text = String::from_utf8(out.stdout).unwrap();
     let rows = text.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| family")).count();
     assert_eq!(rows, 6 * 2 * messypile::Mode::ALL.len(), "{text}");
+    // 6 families × 2 counts × 1 pile, each laid out in every mode.
+    assert!(text.contains("\n12 piles per mode (24 layouts); seed 1."), "{text}");
 }
 
 #[test]
