@@ -4,7 +4,7 @@
 //! [`Pile`] is a list of items in placement order that has passed every
 //! check of DESIGN §7: finite numbers within the documented limits, boxes
 //! with `min < max` on every axis, unique ids, at most
-//! [`MAX_ITEMS`](crate::tolerance::MAX_ITEMS) items. The solvers take a
+//! [`MAX_ITEMS`] items. The solvers take a
 //! `Pile`, so they never see bad input.
 
 use crate::error::{Axis, Error, ItemRef};
