@@ -23,8 +23,13 @@
 //! [`Config::max_iterations`](crate::Config) rounds; the layout reports
 //! whether it converged). Starting from every item flat on the table, the
 //! first round is the flat-footprint LP of DESIGN §3. The LP's multipliers
-//! are the contact forces: at its optimum every item is in static
-//! equilibrium (vertical forces; [`crate::equilibrium`] checks friction).
+//! are the contact forces: at its optimum every item is in equilibrium for
+//! the motions its three parameters allow. A row is a vertical gap at a
+//! fixed table point, so its multiplier does the virtual work of a force
+//! along the normal of the tilted face (δgap = n·δp / n_y): the optimum is
+//! a frictionless equilibrium whose horizontal thrusts are taken by the
+//! fixed 2D poses. Whether friction (μ) can take them is what
+//! [`crate::equilibrium`] checks; on steep blocks it sometimes cannot.
 //!
 //! A final exact pass ([`crate::check`]'s separating-axis test) lifts each
 //! item, in placement order, along its normal by whatever penetration the
@@ -84,7 +89,11 @@ pub struct ContactForce {
     pub below: Option<usize>,
     /// Where, in world space.
     pub point: Vec3,
-    /// Vertical force, in units of weight (the item's `mass` times g).
+    /// The vertical component of the contact's force, in units of weight
+    /// (the item's `mass` times g): the LP multiplier of the vertical gap at
+    /// `point`. The force acts along the normal of the face below; its
+    /// horizontal part is held by the item's fixed 2D pose (see the module
+    /// doc).
     pub force: f64,
 }
 
