@@ -2,14 +2,18 @@
 //! solvers clip and weigh only those (issue 5: cost follows the overlaps,
 //! not N²).
 //!
-//! A sort-and-sweep over axis-aligned bounds in `(x, z)` (Baraff 1992, the
-//! one-axis form): sort by the low `x`, and for each item scan forward while
-//! the next low `x` is within its high `x`. O(N log N + pairs) time, O(N +
-//! pairs) memory, and deterministic: ties are broken by index and the pairs
-//! come out sorted. Bounds that only touch count as overlapping, so the
-//! candidate sets are always supersets of what exact tests accept — the
-//! index is a pure optimisation, and the layouts are bit-identical with it
-//! switched off ([`crate::Config::spatial_index`], tested).
+//! The solvers use [`Grid`]: a uniform grid over axis-aligned bounds in
+//! `(x, z)` that streams one item's overlapping neighbours at a time, so
+//! memory stays O(N) however dense the pile. [`sweep_axis`] is a
+//! sort-and-sweep (Baraff 1992, the one-axis form: sort by the low `x`, and
+//! for each item scan forward while the next low `x` is within its high
+//! `x`), used by [`crate::check::overlapping_pairs`], where the pairs are
+//! the output. Both are deterministic (ties by index), and bounds that only
+//! touch count as overlapping, so the candidate sets are always supersets
+//! of what exact tests accept — the broad phase is a pure optimisation, and
+//! the layouts are bit-identical with it switched off
+//! ([`crate::Config::spatial_index`], tested). The pairwise sweep in 2D
+//! (`neighbours`) stays as the tests' oracle for the grid.
 
 use crate::geom::Vec2;
 use crate::item::Item;
@@ -59,6 +63,7 @@ pub fn sweep_axis(n: usize, lo: impl Fn(usize) -> f64, hi: impl Fn(usize) -> f64
 
 /// Calls `f(i, j)`, `i < j`, for every pair whose bounds overlap or touch
 /// (in sweep order).
+#[cfg(test)]
 fn sweep(bounds: &[Bounds2], mut f: impl FnMut(usize, usize)) {
     sweep_axis(
         bounds.len(),
@@ -74,8 +79,8 @@ fn sweep(bounds: &[Bounds2], mut f: impl FnMut(usize, usize)) {
 }
 
 /// Every pair `(i, j)`, `i < j`, whose bounds overlap or touch, sorted.
-#[must_use]
-pub fn overlapping_pairs_2d(bounds: &[Bounds2]) -> Vec<(usize, usize)> {
+#[cfg(test)]
+fn overlapping_pairs_2d(bounds: &[Bounds2]) -> Vec<(usize, usize)> {
     let mut pairs = Vec::new();
     sweep(bounds, |i, j| pairs.push((i, j)));
     pairs.sort_unstable();
@@ -84,8 +89,8 @@ pub fn overlapping_pairs_2d(bounds: &[Bounds2]) -> Vec<(usize, usize)> {
 
 /// For each item, the earlier items (ascending) and the later items
 /// (ascending) whose bounds overlap its own.
-#[must_use]
-pub fn neighbours(bounds: &[Bounds2]) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
+#[cfg(test)]
+fn neighbours(bounds: &[Bounds2]) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
     let n = bounds.len();
     let (mut below, mut above) = (vec![Vec::new(); n], vec![Vec::new(); n]);
     sweep(bounds, |i, j| {
