@@ -108,6 +108,16 @@ pub const DEGENERACY_SHIFT_M: f64 = 1e-12;
 /// Degenerate pivots in a row before Bland's rule takes over.
 const DEGENERATE_RUN: u32 = 20;
 
+/// How many of the leading candidates to leave (in the top-down order) are
+/// priced by their edge (see the leaving rule in [`solve_pile_from`]).
+/// Measured (`examples/probe`, seed 1 unless said, exchanges over all
+/// rounds, before → after): deal 52 271 → 145 (seeds 2, 3: 296 → 244,
+/// 73 → 70), fan 52 1 145 → 360, mixed 52 1 664 → 780 (seed 2: 3 089 →
+/// 1 665), thick 52 17 129 → 7 282, deal 200 17 401 → 7 075, mixed 200
+/// 101 561 → 55 902. 3 and 6 candidates were worse than 4 on most of
+/// these; 8 fewer exchanges on some but dearer ones.
+const LEAVE_CANDIDATES: usize = 4;
+
 fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
@@ -747,38 +757,69 @@ pub fn solve_pile_from(
         // Once a run of degenerate pivots is seen, Bland's rule stays on for
         // the rest of the solve: with it the method cannot cycle.
         bland |= degenerate >= DEGENERATE_RUN;
-        let mut leave: Option<(usize, f64)> = None;
-        for (p, &l) in lam.iter().enumerate() {
-            if l < -FORCE_EPS * wmax {
-                // Dantzig's rule is poor here: the largest negative forces
-                // are at the bottom, under everything, and releasing one
-                // moves the whole pile. Release the topmost item's support
-                // first (ties: the most negative), as a pile settles from
-                // the top; its load then flows down.
-                let better = match leave {
-                    None => true,
-                    Some((pp, ll)) => {
-                        let (u, uu) = (rows[active[p]].up, rows[active[pp]].up);
-                        if bland {
-                            active[p] < active[pp]
-                        } else {
-                            u > uu || (u == uu && (l < ll || (l == ll && active[p] < active[pp])))
-                        }
-                    }
-                };
-                if better {
-                    leave = Some((p, l));
-                }
+        // Dantzig's rule is poor here: the largest negative forces are at
+        // the bottom, under everything, and releasing one moves the whole
+        // pile. The candidates are taken as a pile settles, from the top:
+        // the topmost item's supports first (ties: the most negative force),
+        // so its load then flows down. Among the first LEAVE_CANDIDATES of
+        // them the one that lowers the energy fastest per unit of motion is
+        // released (steepest edge, Goldfarb & Reid 1977, priced over a short
+        // list; see LEAVE_CANDIDATES for the measured effect).
+        let precedes = |p: usize, l: f64, pp: usize, ll: f64| {
+            let (u, uu) = (rows[active[p]].up, rows[active[pp]].up);
+            if bland {
+                active[p] < active[pp]
+            } else {
+                u > uu || (u == uu && (l < ll || (l == ll && active[p] < active[pp])))
             }
+        };
+        let mut leave = [(usize::MAX, 0.0f64); LEAVE_CANDIDATES];
+        let mut n_leave = 0usize;
+        for (p, &l) in lam.iter().enumerate() {
+            if !(l < -FORCE_EPS * wmax) {
+                continue;
+            }
+            // Insert into the short sorted list (its last entry drops out).
+            let mut k = n_leave.min(LEAVE_CANDIDATES - 1);
+            if n_leave == LEAVE_CANDIDATES && !precedes(p, l, leave[k].0, leave[k].1) {
+                continue;
+            }
+            while k > 0 && precedes(p, l, leave[k - 1].0, leave[k - 1].1) {
+                leave[k] = leave[k - 1];
+                k -= 1;
+            }
+            leave[k] = (p, l);
+            n_leave = (n_leave + 1).min(LEAVE_CANDIDATES);
         }
-        let Some((p, _)) = leave else {
+        if n_leave == 0 {
             optimal = true;
             break;
+        }
+        // Direction: keep every other active row, move off row p. Scored by
+        // the force released per unit of weighted height change
+        // (Σ weightⱼ |δeⱼ|: how much of the pile moves, and how far).
+        let direction = |p: usize| {
+            let mut e = vec![0.0; 3 * n];
+            e[p] = 1.0;
+            upd.apply(base.solve(&e))
         };
-        // Direction: keep every other active row, move off row p.
-        let mut e = vec![0.0; 3 * n];
-        e[p] = 1.0;
-        let d = upd.apply(base.solve(&e));
+        let candidates = if bland { 1 } else { n_leave };
+        let (mut p, mut d) = (leave[0].0, direction(leave[0].0));
+        if candidates > 1 {
+            let score = |l: f64, d: &[f64]| {
+                let moved: f64 = (0..n).map(|j| d[3 * j + 2].abs() * c[j][2].abs()).sum();
+                l / moved.max(f64::MIN_POSITIVE)
+            };
+            let mut best = score(leave[0].1, &d);
+            for &(q, l) in &leave[1..candidates] {
+                let dq = direction(q);
+                let sq = score(l, &dq);
+                if sq < best {
+                    (best, p, d) = (sq, q, dq);
+                }
+            }
+            work = work.saturating_add(n3 * (candidates as u64 - 1) * (upd.len() as u64 + 2));
+        }
         let dnorm = d.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
         // Harris's two-pass ratio test (Harris 1973): first the longest step
         // that keeps every row within the feasibility tolerance, then, among
