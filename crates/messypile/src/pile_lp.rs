@@ -522,11 +522,10 @@ impl Updates {
 
     /// Adds the update `e_p vᵀ`, growing `C⁻¹` by bordering. Returns false
     /// when the new capacitance matrix is (near) singular.
-    fn push(&mut self, base: &Base<'_>, p: usize, v: Vec<(usize, f64)>) -> bool {
+    /// `z` is `B₀⁻¹ e_p` (the caller has it: the step direction before
+    /// the correction).
+    fn push(&mut self, base: &Base<'_>, p: usize, v: Vec<(usize, f64)>, z: Vec<f64>) -> bool {
         let n3 = base.n3();
-        let mut e = vec![0.0; n3];
-        e[p] = 1.0;
-        let z = base.solve(&e);
         let mut vd = vec![0.0; n3];
         for &(i, a) in &v {
             vd[i] += a;
@@ -798,13 +797,15 @@ pub fn solve_pile_from(
         // Direction: keep every other active row, move off row p. Scored by
         // the force released per unit of weighted height change
         // (Σ weightⱼ |δeⱼ|: how much of the pile moves, and how far).
+        // (With B₀⁻¹ e_p, which an exchange's update needs again.)
         let direction = |p: usize| {
             let mut e = vec![0.0; 3 * n];
             e[p] = 1.0;
-            upd.apply(base.solve(&e))
+            let z = base.solve(&e);
+            (upd.apply(z.clone()), z)
         };
         let candidates = if bland { 1 } else { n_leave };
-        let (mut p, mut d) = (leave[0].0, direction(leave[0].0));
+        let (mut p, (mut d, mut z)) = (leave[0].0, direction(leave[0].0));
         if candidates > 1 {
             let score = |l: f64, d: &[f64]| {
                 let moved: f64 = (0..n).map(|j| d[3 * j + 2].abs() * c[j][2].abs()).sum();
@@ -812,10 +813,10 @@ pub fn solve_pile_from(
             };
             let mut best = score(leave[0].1, &d);
             for &(q, l) in &leave[1..candidates] {
-                let dq = direction(q);
+                let (dq, zq) = direction(q);
                 let sq = score(l, &dq);
                 if sq < best {
-                    (best, p, d) = (sq, q, dq);
+                    (best, p, d, z) = (sq, q, dq, zq);
                 }
             }
             work = work.saturating_add(n3 * (candidates as u64 - 1) * (upd.len() as u64 + 2));
@@ -922,7 +923,7 @@ pub fn solve_pile_from(
         if !swapped {
             let mut v = row_vec(&rows[s]);
             v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
-            if !upd.push(&base, p, v) {
+            if !upd.push(&base, p, v, z) {
                 break;
             }
         }
