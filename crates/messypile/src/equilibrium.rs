@@ -1,23 +1,33 @@
-//! Static equilibrium of a laid-out pile (DESIGN §5), as a linear program
-//! (feature `equilibrium`, solver: Clarabel, Goulart & Chen 2024).
+//! Static equilibrium of a laid-out pile (DESIGN §5), as a second-order
+//! cone program (feature `equilibrium`, solver: Clarabel, Goulart & Chen
+//! 2024).
 //!
 //! The pile stands if there are contact forces that balance every item's
-//! weight: at every contact point a force inside the friction cone (here the
-//! 4-sided pyramid inscribed in it, generators `n ± μ t₁`, `n ± μ t₂`, so a
-//! force it accepts is always inside the true cone), and on every item the
-//! forces and torques about its centre of mass summing to zero with its
-//! weight. With slack variables on each balance equation,
+//! weight: at every contact point a force `f = f_n n + f₁ t₁ + f₂ t₂` inside
+//! Coulomb's friction cone `‖(f₁, f₂)‖ ≤ μ f_n` (exactly, as one
+//! three-dimensional second-order cone per point, as DESIGN §5 states it;
+//! sessions 1–3 used the 4-sided pyramid inscribed in it, which rejects
+//! forces the cone admits), and on every item the forces and
+//! torques about its centre of mass summing to zero with its weight. With
+//! slack variables on each balance equation,
 //!
 //! ```text
 //! minimise   Σ (s⁺ + s⁻)
-//! subject to E λ + s⁺ − s⁻ = w,   λ, s⁺, s⁻ ≥ 0
+//! subject to E f + s⁺ − s⁻ = w,   s⁺, s⁻ ≥ 0,   f at each point in its cone
 //! ```
 //!
 //! gives the least total imbalance; an item is out of equilibrium when its
 //! own imbalance (the largest slack of its six equations, forces in units
 //! of its weight, torques in units of its weight times its half-diagonal)
 //! exceeds [`BALANCE_TOLERANCE`]. Each connected component of the contact
-//! graph (the table excluded) is its own LP.
+//! graph (the table excluded) is its own problem.
+//!
+//! The cone can only lower the least *total* imbalance; the count of items
+//! out moves both ways, because the optimum spreads what is left over the
+//! items differently. Measured against the pyramid (believable layouts):
+//! fans of 100 cards, seeds 0–41, 28 → 23 items out of 4 200; thick piles
+//! of 52, seeds 1–4, 90 → 94 of 208; `messypile report` changed only its
+//! thick rows at 52 (seed 169 → 167, believable 134 → 133 of 208).
 
 use crate::check::{boxes, contacts, tangents, Contact, Obb, CONTACT_TOLERANCE_M};
 use crate::geom::Pose3;
@@ -132,35 +142,37 @@ fn solve_component(items: &[Item], b: &[Obb], members: &[usize], cs: &[&Contact]
             (1.0 / w, 1.0 / (w * items[i].bbox.size().length() * 0.5))
         })
         .collect();
-    // Columns of E: one per pyramid generator per contact point.
+    // Columns of E: three per contact point, the force's components along
+    // the normal and the two tangents, (f_n, f_1, f_2), held in the cone
+    // ‖(f_1, f_2)‖ ≤ μ f_n (a second-order cone row block per point).
+    // Row layout: the 6 balance equations of every member, then one
+    // nonnegativity row per slack, then 3 rows per contact point's cone.
+    let npoints: usize = cs.iter().map(|c| c.points.len()).sum();
+    let nslack = 2 * neq;
     let mut colptr = vec![0usize];
     let mut rowval = Vec::new();
     let mut nzval = Vec::new();
-    let mut col = 0usize;
-    let mut push_col = |entries: &mut Vec<(usize, f64)>, col: &mut usize| {
+    let mut entries: Vec<(usize, f64)> = Vec::with_capacity(13);
+    let mut push_col = |entries: &mut Vec<(usize, f64)>| {
         entries.sort_by_key(|e| e.0);
         for &(r, v) in entries.iter() {
             rowval.push(r);
             nzval.push(v);
         }
-        // The nonnegativity row of this variable (−x + s = 0).
-        rowval.push(neq + *col);
-        nzval.push(-1.0);
         colptr.push(rowval.len());
-        *col += 1;
         entries.clear();
     };
-    let mut entries: Vec<(usize, f64)> = Vec::with_capacity(12);
+    let mut point = 0usize;
     for c in cs {
         let (t1, t2) = tangents(c.normal);
         for &p in &c.points {
-            for t in [t1, -t1, t2, -t2] {
-                let g = c.normal + t * mu;
-                // Force +g on b, −g on a, with torques about their centres.
+            let cone_row = neq + nslack + 3 * point;
+            for (axis, dir) in [c.normal, t1, t2].into_iter().enumerate() {
+                // Force +dir on b, −dir on a, with torques about their centres.
                 for (item, sign) in [(Some(c.b), 1.0), (c.a, -1.0)] {
                     let Some(i) = item else { continue };
                     let Some(k) = local(i) else { continue };
-                    let f = g * sign;
+                    let f = dir * sign;
                     let tq = (p - b[i].center).cross(f);
                     let (sf, st) = scale[k];
                     for (r, v) in
@@ -171,21 +183,26 @@ fn solve_component(items: &[Item], b: &[Obb], members: &[usize], cs: &[&Contact]
                         }
                     }
                 }
-                push_col(&mut entries, &mut col);
+                // The cone's slack is (μ f_n, f_1, f_2) = −(this row) · x.
+                entries.push((cone_row + axis, if axis == 0 { -mu } else { -1.0 }));
+                push_col(&mut entries);
             }
+            point += 1;
         }
     }
-    let nlambda = col;
-    // Slacks s⁺ (+1) and s⁻ (−1) on every equation.
+    let nlambda = 3 * npoints;
+    // Slacks s⁺ (+1) and s⁻ (−1) on every equation, each ≥ 0 (−x + s = 0).
     for r in 0..neq {
-        for s in [1.0, -1.0] {
+        for (k, s) in [1.0, -1.0].into_iter().enumerate() {
             entries.push((r, s));
-            push_col(&mut entries, &mut col);
+            entries.push((neq + 2 * r + k, -1.0));
+            push_col(&mut entries);
         }
     }
-    let nvar = col;
-    let a = CscMatrix::new(neq + nvar, nvar, colptr, rowval, nzval);
-    let mut rhs = vec![0.0; neq + nvar];
+    let nvar = nlambda + nslack;
+    let nrows = neq + nslack + 3 * npoints;
+    let a = CscMatrix::new(nrows, nvar, colptr, rowval, nzval);
+    let mut rhs = vec![0.0; nrows];
     for k in 0..members.len() {
         // Σ contact force / weight = +Y (it holds the weight up).
         rhs[6 * k + 1] = 1.0;
@@ -193,7 +210,8 @@ fn solve_component(items: &[Item], b: &[Obb], members: &[usize], cs: &[&Contact]
     let mut q = vec![0.0; nlambda];
     q.resize(nvar, 1.0);
     let p = CscMatrix::zeros((nvar, nvar));
-    let cones = [SupportedConeT::ZeroConeT(neq), SupportedConeT::NonnegativeConeT(nvar)];
+    let mut cones = vec![SupportedConeT::ZeroConeT(neq), SupportedConeT::NonnegativeConeT(nslack)];
+    cones.extend(core::iter::repeat_n(SupportedConeT::SecondOrderConeT(3), npoints));
     let fail = vec![f64::INFINITY; members.len()];
     let Ok(settings) = DefaultSettingsBuilder::default().verbose(false).max_iter(200).build() else {
         return fail;

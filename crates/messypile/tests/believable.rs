@@ -76,13 +76,15 @@ fn card_on_a_tilted_card_three_card_deal_trial_8() {
 }
 
 #[test]
-fn three_card_deal_trial_21_seed_leaves_two_unbalanced() {
+fn three_card_deal_trial_21_seed_leaves_one_unbalanced() {
+    // Two out under the inscribed friction pyramid (sessions 1–3); one under
+    // the exact cone, which admits more forces (`equilibrium.rs`).
     let items = vec![
         card("c0", -0.03232869522543784, 0.003729398876676983, 2.2761905350365863),
         card("c1", 0.011235762263781993, -0.006069076941183395, -2.3938104728151863),
         card("c2", 0.0010481019203130507, 0.039304511139183415, 1.6674213226229018),
     ];
-    assert_eq!(verdict(&items, Mode::Seed).unbalanced, 2);
+    assert_eq!(verdict(&items, Mode::Seed).unbalanced, 1);
     assert_believable(&items);
 }
 
