@@ -118,6 +118,10 @@ const DEGENERATE_RUN: u32 = 20;
 /// these; 8 fewer exchanges on some but dearer ones.
 const LEAVE_CANDIDATES: usize = 4;
 
+/// "No item" in a packed row (the table). Items are fewer than
+/// `MAX_ITEMS` (10⁵), far below it.
+const NO_ITEM: u32 = u32::MAX;
+
 fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
@@ -469,11 +473,13 @@ struct Updates {
     w: Vec<Vec<f64>>,
     /// Inverse of the capacitance matrix `C = I + Vᵀ Z`, row-major k × k.
     cinv: Vec<f64>,
+    /// The previous `cinv`'s storage, reused by the next exchange.
+    spare: Vec<f64>,
 }
 
 impl Updates {
     fn new() -> Self {
-        Self { pos: Vec::new(), v: Vec::new(), z: Vec::new(), w: Vec::new(), cinv: Vec::new() }
+        Self { pos: Vec::new(), v: Vec::new(), z: Vec::new(), w: Vec::new(), cinv: Vec::new(), spare: Vec::new() }
     }
 
     fn len(&self) -> usize {
@@ -543,7 +549,11 @@ impl Updates {
         if !(s.abs() > 1e-13) || !s.is_finite() {
             return false;
         }
-        let mut next = vec![0.0; (k + 1) * (k + 1)];
+        // Into the spare buffer (kept between exchanges: a fresh (k+1)²
+        // allocation per exchange was a tenth of an LP's time).
+        let mut next = core::mem::take(&mut self.spare);
+        next.clear();
+        next.resize((k + 1) * (k + 1), 0.0);
         for a in 0..k {
             for b in 0..k {
                 next[a * (k + 1) + b] = self.cinv[a * k + b] + cinv_col[a] * row_cinv[b] / s;
@@ -552,7 +562,7 @@ impl Updates {
             next[k * (k + 1) + a] = -row_cinv[a] / s;
         }
         next[k * (k + 1) + k] = 1.0 / s;
-        self.cinv = next;
+        self.spare = core::mem::replace(&mut self.cinv, next);
         self.pos.push(p);
         self.v.push(v);
         self.z.push(z);
@@ -684,6 +694,15 @@ pub fn solve_pile_from(
     // Right-hand sides, shifted where a skipped row was crossed.
     let mut rhs: Vec<f64> = rows.iter().map(|r| r.rhs).collect();
     let mut skipped: Vec<usize> = Vec::new();
+    let mut cand: Vec<(usize, f64, f64)> = Vec::new();
+    // The rows' items and coefficients, packed (table rows: NO_ITEM below).
+    let flat: Vec<(u32, u32, [f64; 6])> = rows
+        .iter()
+        .map(|r| {
+            let (dn, gd) = r.down.map_or((NO_ITEM, [0.0; 3]), |dn| (dn as u32, r.g_down));
+            (r.up as u32, dn, [r.g_up[0], r.g_up[1], r.g_up[2], gd[0], gd[1], gd[2]])
+        })
+        .collect();
     let mut stamp = vec![0u32; rows.len()];
     let mut touched: Vec<usize> = Vec::new();
     let mut moved = vec![false; n];
@@ -828,13 +847,12 @@ pub fn solve_pile_from(
         // well-conditioned pivot, so the active matrix never goes near
         // singular on nearly parallel rows. Ties go to the smallest row id
         // (Bland's rule, when it is on, needs a fixed order).
-        let mut cand: Vec<(usize, f64, f64)> = Vec::new(); // (row, a·d, slack)
+        cand.clear(); // (row, a·d, slack)
         skipped.clear();
         let mut t_max = f64::INFINITY;
         // Only rows of items that move along d can block the step: a
         // released support usually moves one item and what rests on it, so
-        // the test is local (rows in id order, so ties stay deterministic).
-        touched.clear();
+        // the test is local.
         let mut reach = 0usize;
         for j in 0..n {
             moved[j] = d[3 * j] != 0.0 || d[3 * j + 1] != 0.0 || d[3 * j + 2] != 0.0;
@@ -842,14 +860,43 @@ pub fn solve_pile_from(
                 reach += rows_of_item[j].len();
             }
         }
+        // One row's part of the test (rows in id order, so ties stay
+        // deterministic). The rows' coefficients are read from a flat
+        // copy (`flat`): a pass over them is most of an LP's time.
+        let mut consider = |id: usize, cand: &mut Vec<(usize, f64, f64)>, skipped: &mut Vec<usize>| {
+            let (up, down, g) = flat[id];
+            let u = 3 * up as usize;
+            let mut ad = dot3([g[0], g[1], g[2]], [d[u], d[u + 1], d[u + 2]]);
+            if down != NO_ITEM {
+                let w = 3 * down as usize;
+                ad += dot3([g[3], g[4], g[5]], [d[w], d[w + 1], d[w + 2]]);
+            }
+            if ad < -STEP_EPS * dnorm * row_norm[id] {
+                let slack = (row_dot(&rows[id], &x) - rhs[id]).max(0.0);
+                t_max = t_max.min((slack + FEASIBILITY_TOL_M) / -ad);
+                cand.push((id, ad, slack));
+            } else if ad < 0.0 {
+                // Nearly parallel to the step (see STEP_EPS): crossed by at
+                // most t·|a·d|, then shifted so the point stays feasible.
+                skipped.push(id);
+            }
+        };
+        let mut n_touched = 0usize;
         if 4 * reach > rows.len() {
             // Most of the pile moves (a support low in a deal): one pass
             // over every row in id order beats gathering and sorting them
             // (the sort was a fifth of a 52-card deal's time). Same rows,
             // same order.
-            touched
-                .extend((0..rows.len()).filter(|&id| moved[rows[id].up] || rows[id].down.is_some_and(|dn| moved[dn])));
+            for (id, &(up, down, _)) in flat.iter().enumerate() {
+                if moved[up as usize] || (down != NO_ITEM && moved[down as usize]) {
+                    n_touched += 1;
+                    if !in_active[id] {
+                        consider(id, &mut cand, &mut skipped);
+                    }
+                }
+            }
         } else {
+            touched.clear();
             for j in 0..n {
                 if moved[j] {
                     for &id in &rows_of_item[j] {
@@ -861,24 +908,14 @@ pub fn solve_pile_from(
                 }
             }
             touched.sort_unstable();
-        }
-        work = work.saturating_add(touched.len() as u64 + n3 * (upd.len() as u64 + 4));
-        for &id in &touched {
-            let r = &rows[id];
-            if in_active[id] {
-                continue;
-            }
-            let ad = row_dot(r, &d);
-            if ad < -STEP_EPS * dnorm * row_norm[id] {
-                let slack = (row_dot(r, &x) - rhs[id]).max(0.0);
-                t_max = t_max.min((slack + FEASIBILITY_TOL_M) / -ad);
-                cand.push((id, ad, slack));
-            } else if ad < 0.0 {
-                // Nearly parallel to the step (see STEP_EPS): crossed by at
-                // most t·|a·d|, then shifted so the point stays feasible.
-                skipped.push(id);
+            n_touched = touched.len();
+            for &id in &touched {
+                if !in_active[id] {
+                    consider(id, &mut cand, &mut skipped);
+                }
             }
         }
+        work = work.saturating_add(n_touched as u64 + n3 * (upd.len() as u64 + 4));
         let mut enter: Option<(usize, f64, f64)> = None; // (row, t, |a·d|)
         for &(id, ad, slack) in &cand {
             let t = slack / -ad;

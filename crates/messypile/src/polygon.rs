@@ -395,7 +395,9 @@ impl Clip {
                 m += 1;
             }
         }
-        self.pts = out;
+        // Only the corners in use (the buffer is 32 wide; copying all of
+        // it was a tenth of a believable layout's time).
+        self.pts[..m].copy_from_slice(&out[..m]);
         self.len = m;
     }
 
