@@ -8,7 +8,7 @@ mod report;
 mod svg;
 
 use clap::{Parser, Subcommand};
-use messypile::json::{read_scene, write_layout, write_scene};
+use messypile::json::{read_scene, write_layout_with, write_scene};
 use messypile::{layout_pile, Config, Family, Mode, Pile};
 use std::fmt::Write as _;
 use std::io::{Read, Write};
@@ -43,6 +43,9 @@ enum Command {
         /// Work of each LP round of mode `believable`, per row of its LP (≥ 1): lower caps the cost.
         #[arg(long, default_value_t = messypile::layout::DEFAULT_LP_WORK_PER_ROW)]
         lp_work_per_row: u32,
+        /// Mode `believable`: write each item's contact forces (`contacts`) too.
+        #[arg(long)]
+        contacts: bool,
         /// Scene file, or `-` for stdin.
         file: Option<PathBuf>,
     },
@@ -196,7 +199,7 @@ fn parse_family(name: &str) -> Result<Family, Failure> {
 
 fn run(cli: Cli) -> Result<String, Failure> {
     match cli.command {
-        Command::Layout { mode, friction, max_iterations, lp_work_per_row, file } => {
+        Command::Layout { mode, friction, max_iterations, lp_work_per_row, contacts, file } => {
             if !(friction.is_finite() && friction >= 0.0) {
                 return Err(Failure::Input(format!("option --friction: {friction} is not a finite number ≥ 0")));
             }
@@ -214,7 +217,7 @@ fn run(cli: Cli) -> Result<String, Failure> {
             };
             let config = Config { friction, max_iterations, lp_work_per_row, ..Config::with_mode(mode) };
             let out = layout_pile(&scene.pile, &config);
-            Ok(write_layout(&scene.pile, &out))
+            Ok(write_layout_with(&scene.pile, &out, contacts))
         }
         Command::Deal { family, count, seed } => {
             let family = parse_family(&family)?;

@@ -275,3 +275,69 @@ fn usage_errors_are_one_line_exit_2() {
     let help = bin().arg("--help").output().unwrap();
     assert!(help.status.success() && !help.stdout.is_empty());
 }
+
+#[test]
+fn believable_layout_carries_its_report_and_contact_forces() {
+    let deal = bin().args(["deal", "--count", "20", "--seed", "4"]).output().unwrap();
+    let text = String::from_utf8(deal.stdout).unwrap();
+    let out = run_stdin(&["layout", "--mode", "believable", "--contacts"], &text);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let layout: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let report = &layout["report"];
+    assert_eq!(report["converged"], true);
+    assert_eq!(report["optimal"], true);
+    assert!(report["iterations"].as_u64().unwrap() >= 1);
+    assert_eq!(report["unsettled"], 0);
+    assert!(report["past_friction"].as_array().unwrap().is_empty());
+    // The forces are an equilibrium: what the table carries (each force is
+    // in units of its item's weight) is the whole pile's weight, and every
+    // contact names an earlier item or the table.
+    let items = layout["items"].as_array().unwrap();
+    let ids: Vec<&str> = items.iter().map(|it| it["id"].as_str().unwrap()).collect();
+    let (mut on_table, mut total) = (0.0, 0.0);
+    for (k, it) in items.iter().enumerate() {
+        let mass = it.get("mass").and_then(serde_json::Value::as_f64).unwrap_or(1.0);
+        total += mass;
+        let contacts = it["contacts"].as_array().unwrap();
+        assert!(!contacts.is_empty(), "item {k} rests on nothing");
+        for c in contacts {
+            let f = c["force"].as_f64().unwrap();
+            assert!(f > 0.0, "item {k}: force {f}");
+            match c["below"].as_str() {
+                None => on_table += f * mass,
+                Some(b) => assert!(ids[..k].contains(&b), "item {k} rests on {b}, not placed before it"),
+            }
+        }
+    }
+    assert!((on_table - total).abs() < 1e-9 * total, "table carries {on_table}, pile weighs {total}");
+    // Readers accept and ignore both: the file checks, and lays out again.
+    let check = run_stdin(&["check", "--json"], &String::from_utf8_lossy(&out.stdout));
+    assert!(check.status.success(), "{}", String::from_utf8_lossy(&check.stderr));
+    let again = run_stdin(&["layout", "--mode", "believable"], &String::from_utf8_lossy(&out.stdout));
+    assert!(again.status.success(), "{}", String::from_utf8_lossy(&again.stderr));
+    // Without --contacts, and in mode seed, none are written.
+    let plain = run_stdin(&["layout", "--mode", "believable"], &text);
+    assert!(!String::from_utf8_lossy(&plain.stdout).contains("\"contacts\""));
+    let seed = run_stdin(&["layout", "--mode", "seed", "--contacts"], &text);
+    let seed_text = String::from_utf8_lossy(&seed.stdout);
+    assert!(!seed_text.contains("\"contacts\"") && !seed_text.contains("\"report\""));
+    // A report or contacts of the wrong type is named.
+    for (field, value, message) in [
+        ("report", None, "field \"report\" should be an object, found a number".to_string()),
+        (
+            "contacts",
+            Some(3),
+            format!("item 3 (id \"{}\"): field \"contacts\" should be an array, found a number", ids[3]),
+        ),
+    ] {
+        let mut bad = layout.clone();
+        match value {
+            None => bad[field] = serde_json::json!(5),
+            Some(k) => bad["items"][k][field] = serde_json::json!(5),
+        }
+        let out = run_stdin(&["check"], &bad.to_string());
+        assert_eq!(out.status.code(), Some(2), "{field}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(&message), "{field}: {err}");
+    }
+}

@@ -16,7 +16,10 @@
 //!
 //! A **layout** is the same with `position` `[x, y, z]` and `rotation`
 //! `[x, y, z, w]` on every item; a scene reader accepts and ignores those,
-//! so a layout can be laid out again (in another mode, say).
+//! so a layout can be laid out again (in another mode, say). A believable
+//! layout also carries the solver's `report` and, when asked for, each
+//! item's `contacts` ([`write_layout_with`]); both readers accept and
+//! ignore them (after checking that they are an object and an array).
 //!
 //! Unknown fields are errors (a typo must not be silently ignored). Inputs
 //! larger than [`MAX_INPUT_BYTES`] or nested deeper than [`MAX_DEPTH`] are
@@ -167,6 +170,18 @@ fn read_items(text: &str, need_pose: bool) -> Result<ReadItems, Error> {
                     reason: format!("unknown mode {s:?} (known: {})", Mode::ALL.map(Mode::name).join(", ")),
                 })?);
             }
+            // A believable layout's solver report: written for the reader,
+            // not read back (it describes how the poses were found).
+            "report" => {
+                if !v.is_object() {
+                    return Err(Error::WrongType {
+                        item: None,
+                        field: "report".into(),
+                        expected: "an object",
+                        found: type_name(v),
+                    });
+                }
+            }
             _ => return Err(Error::UnknownField { item: None, field: k.clone() }),
         }
     }
@@ -207,7 +222,8 @@ fn strip_position(msg: &str) -> String {
     }
 }
 
-const ITEM_FIELDS: [&str; 10] = ["id", "x", "z", "yaw", "min", "max", "size", "mass", "position", "rotation"];
+const ITEM_FIELDS: [&str; 11] =
+    ["id", "x", "z", "yaw", "min", "max", "size", "mass", "position", "rotation", "contacts"];
 
 fn read_item(index: usize, obj: &Map<String, Value>, need_pose: bool) -> Result<(Item, Option<Pose3>), Error> {
     // The id first, so every later error can name it.
@@ -226,6 +242,17 @@ fn read_item(index: usize, obj: &Map<String, Value>, need_pose: bool) -> Result<
     let at = || Some(ItemRef::new(index, id.clone()));
     if let Some(k) = obj.keys().find(|k| !ITEM_FIELDS.contains(&k.as_str())) {
         return Err(Error::UnknownField { item: at(), field: k.clone() });
+    }
+    // Written with the layout's forces (`write_layout_with`), not read back.
+    if let Some(v) = obj.get("contacts") {
+        if !v.is_array() {
+            return Err(Error::WrongType {
+                item: at(),
+                field: "contacts".into(),
+                expected: "an array",
+                found: type_name(v),
+            });
+        }
     }
     let number = |field: &str, v: &Value| -> Result<f64, Error> {
         match v {
@@ -397,10 +424,84 @@ pub fn write_scene(items: &[Item]) -> String {
 }
 
 /// Writes a layout: the scene's items with their `position` and `rotation`,
-/// one item per line.
+/// one item per line; in mode `believable` also the solver's `report`
+/// (see [`write_layout_with`]).
 #[must_use]
 pub fn write_layout(pile: &Pile, layout: &Layout) -> String {
-    write_poses(pile.items(), layout.poses(), Some(layout.mode))
+    write_layout_with(pile, layout, false)
+}
+
+/// Writes a layout as [`write_layout`] does; with `contacts`, each item of
+/// a believable layout also carries the forces that hold it up.
+///
+/// The `report` object (mode `believable` only) is
+///
+/// ```json
+/// "report": { "iterations": 3, "converged": true, "optimal": true,
+///             "pivots": 145, "rows": 2226, "max_lift_m": 8.6e-11,
+///             "max_settle_m": 0, "unsettled": 0, "past_friction": ["QS"] }
+/// ```
+///
+/// (the fields of [`crate::BelievableReport`], lengths in metres, and the
+/// ids of [`Layout::past_friction`]). An item's `contacts` is a list of
+/// `{ "below": "7H", "point": [x, y, z], "force": 0.42 }`: the item below
+/// (`null`: the table), the world point, and the vertical force in units of
+/// the item's weight ([`crate::ContactForce`]). Readers accept and ignore
+/// both, so a written layout reads back as a scene or a layout.
+#[must_use]
+pub fn write_layout_with(pile: &Pile, layout: &Layout, contacts: bool) -> String {
+    let items = pile.items();
+    let mut out = String::from("{");
+    let _ = write!(out, "\"mode\":\"{}\",", layout.mode.name());
+    if let Some(r) = &layout.report {
+        let _ = write!(
+            out,
+            "\"report\":{{\"iterations\":{},\"converged\":{},\"optimal\":{},\"pivots\":{},\"rows\":{},\"max_lift_m\":",
+            r.iterations, r.converged, r.optimal, r.pivots, r.rows
+        );
+        num(&mut out, r.max_lift);
+        out.push_str(",\"max_settle_m\":");
+        num(&mut out, r.max_settle);
+        let _ = write!(out, ",\"unsettled\":{},\"past_friction\":[", r.unsettled);
+        for (k, &i) in layout.past_friction.iter().enumerate() {
+            if k > 0 {
+                out.push(',');
+            }
+            out.push_str(&Value::from(items[i].id.as_str()).to_string());
+        }
+        out.push_str("]},\n");
+    }
+    out.push_str("\"items\":[\n");
+    for (k, (item, result)) in items.iter().zip(&layout.items).enumerate() {
+        write_item_fields(&mut out, item);
+        out.push_str(",\"position\":");
+        nums(&mut out, &result.pose.position.to_array());
+        out.push_str(",\"rotation\":");
+        nums(&mut out, &result.pose.rotation.to_array());
+        if contacts && layout.report.is_some() {
+            out.push_str(",\"contacts\":[");
+            for (c, f) in result.contacts.iter().enumerate() {
+                if c > 0 {
+                    out.push(',');
+                }
+                out.push_str("{\"below\":");
+                match f.below {
+                    Some(b) => out.push_str(&Value::from(items[b].id.as_str()).to_string()),
+                    None => out.push_str("null"),
+                }
+                out.push_str(",\"point\":");
+                nums(&mut out, &f.point.to_array());
+                out.push_str(",\"force\":");
+                num(&mut out, f.force);
+                out.push('}');
+            }
+            out.push(']');
+        }
+        out.push('}');
+        out.push_str(if k + 1 < items.len() { ",\n" } else { "\n" });
+    }
+    out.push_str("]}\n");
+    out
 }
 
 /// Writes items with given poses (from any source, e.g. a physics engine).
