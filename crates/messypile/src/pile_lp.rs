@@ -25,8 +25,12 @@
 //! Sherman–Morrison–Woodbury correction of `B₀` (a k × k capacitance matrix
 //! after k exchanges), so a pivot costs O(N·k), not O(N³). Dantzig's rule
 //! is used until a run of degenerate pivots, then Bland's rule, which
-//! cannot cycle. Everything is sequential f64 arithmetic: the same bits on
-//! every target.
+//! cannot cycle. Among the first few candidates to release (top-down), the
+//! one that lowers the energy fastest per unit of motion goes (steepest
+//! edge over a short list). A nearby LP's optimum is a warm start; when its
+//! point lies outside the new rows (a trust region shrank), the dual
+//! simplex walks back to feasibility before the primal exchanges resume.
+//! Everything is sequential f64 arithmetic: the same bits on every target.
 
 use crate::simplex::{solve3, solve_lp3, Row3};
 
@@ -90,7 +94,8 @@ const STEP_EPS: f64 = 1e-9;
 /// metres: far below anything measurable, far above rounding.
 pub const FEASIBILITY_TOL_M: f64 = 1e-11;
 /// A warm start may violate rows by at most this (metres, and radians for
-/// bounds); those rows are relaxed to it, the rest is the cold start's job.
+/// bounds); those rows are relaxed to it, further out the dual simplex
+/// restores feasibility first.
 pub const WARM_START_TOL_M: f64 = 1e-7;
 /// Most exchanges between refactorisations (fewer for small piles: 3N + 32).
 /// Each exchange's correction costs O(N · k) after k exchanges, a sparse
@@ -608,8 +613,12 @@ pub struct Budget {
 
 /// [`solve_pile`] from a given active set (`3 N` row ids, e.g. the optimum
 /// of a nearby LP): a warm start that usually needs only a few exchanges.
-/// Falls back to the cold start when those rows are singular. Rows the warm
-/// point violates (by linearisation error) are relaxed to it.
+/// Rows its point violates by at most [`WARM_START_TOL_M`] (linearisation
+/// error) are relaxed to it; from a point further out the dual simplex
+/// first walks back to feasibility (measured, `examples/probe`, exchanges
+/// over all rounds: thick 52 7 282 → 2 691, mixed 52 seed 2 1 665 → 729,
+/// mixed 200 55 902 → 22 067; fan 52 360 → 408). Falls back to the cold
+/// start when those rows are singular or the walk fails.
 ///
 /// # Errors
 /// As [`solve_pile`].
@@ -631,29 +640,28 @@ pub fn solve_pile_from(
         })
         .collect();
     let n = c.len();
+    // Exchanges and work spent restoring a warm start's feasibility.
+    let mut restored = (0u32, 0u64);
     let warm = start.filter(|w| w.len() == 3 * n && w.iter().all(|&id| id < rows.len())).and_then(|w| {
-        // Block-triangular when every item has three rows of its own (the
-        // usual case): O(N). Otherwise a dense LU, O(N³).
-        let (order, lu, x) = match TriBase::from_active(&perturbed, w, n) {
-            Some((tri, order)) => {
-                let rhs: Vec<f64> = order.iter().map(|&id| perturbed[id].rhs).collect();
-                let x = tri.solve(&rhs);
-                (order, None, x)
-            }
-            None => {
-                let a = w.iter().map(|&id| row_vec(&perturbed[id])).collect();
-                let lu = LuBase::factor(a, 3 * n)?;
-                let rhs: Vec<f64> = w.iter().map(|&id| perturbed[id].rhs).collect();
-                let x = lu.solve(&rhs);
-                (w.to_vec(), Some(lu), x)
-            }
-        };
-        // Only a point the other rows (nearly) accept is a warm start: the
-        // active set of a nearby LP puts it within rounding of feasible; a
-        // far-off one means the rows changed, and relaxing them to it would
-        // throw away real constraints (the trust region among them).
-        let worst = perturbed.iter().map(|r| r.rhs - row_dot(r, &x)).fold(0.0f64, f64::max);
-        (x.iter().all(|v| v.is_finite()) && worst <= WARM_START_TOL_M).then_some((order, lu, x))
+        let (order, lu, x) = active_point(&perturbed, w, n)?;
+        // A point the other rows (nearly) accept is a warm start as it is:
+        // the active set of a nearby LP puts it within rounding of
+        // feasible. A far-off one means the rows changed (a trust region
+        // shrank, the linearisation moved): relaxing them to it would throw
+        // away real constraints, so the dual simplex walks back to a
+        // feasible point from this basis first (a few exchanges where the
+        // cold start takes hundreds).
+        let worst = |x: &[f64]| perturbed.iter().map(|r| r.rhs - row_dot(r, x)).fold(0.0f64, f64::max);
+        if !x.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        if worst(&x) <= WARM_START_TOL_M {
+            return Some((order, lu, x));
+        }
+        let (active, pivots, work) = restore_feasibility(c, &perturbed, order, lu, x, budget)?;
+        restored = (pivots, work);
+        let (order, lu, x) = active_point(&perturbed, &active, n)?;
+        (x.iter().all(|v| v.is_finite()) && worst(&x) <= WARM_START_TOL_M).then_some((order, lu, x))
     });
     let mut dense = None;
     let (mut x, w0) = match warm {
@@ -718,7 +726,7 @@ pub fn solve_pile_from(
         in_active[id] = true;
     }
     let mut upd = Updates::new();
-    let mut pivots = 0u32;
+    let mut pivots = restored.0;
     let mut degenerate = 0u32;
     let mut bland = false;
     let mut optimal = false;
@@ -733,7 +741,7 @@ pub fn solve_pile_from(
     // refactorises every SAFE_REFACTOR_INTERVAL exchanges from then on.
     let mut checkpoint = (x.clone(), active.clone(), base.clone(), degenerate, bland);
     let n3 = 3 * n as u64;
-    let mut work = 0u64;
+    let mut work = restored.1;
     while pivots < budget.pivots && work < budget.work {
         if upd.len() >= refactor_at {
             // Each item back to exactly three rows of its own? Then the
@@ -975,6 +983,150 @@ pub fn solve_pile_from(
     Ok(PileSolution { x: xs, active: active.into_iter().zip(lam).collect(), pivots, optimal })
 }
 
+/// The point where the rows `w` (3 per item's worth) hold with equality,
+/// with those rows in the order the start matrix wants and its LU when it
+/// is not block-triangular. `None` when they are singular.
+fn active_point(rows: &[PileRow], w: &[usize], n: usize) -> Option<(Vec<usize>, Option<LuBase>, Vec<f64>)> {
+    // Block-triangular when every item has three rows of its own (the
+    // usual case): O(N). Otherwise a sparse LU.
+    match TriBase::from_active(rows, w, n) {
+        Some((tri, order)) => {
+            let rhs: Vec<f64> = order.iter().map(|&id| rows[id].rhs).collect();
+            let x = tri.solve(&rhs);
+            Some((order, None, x))
+        }
+        None => {
+            let a = w.iter().map(|&id| row_vec(&rows[id])).collect();
+            let lu = LuBase::factor(a, 3 * n)?;
+            let rhs: Vec<f64> = w.iter().map(|&id| rows[id].rhs).collect();
+            let x = lu.solve(&rhs);
+            Some((w.to_vec(), Some(lu), x))
+        }
+    }
+}
+
+/// The start matrix of the active rows `order` (its LU if given), with
+/// the rows in the order its positions follow.
+fn start_base(rows: &[PileRow], order: Vec<usize>, lu: Option<LuBase>, n: usize) -> Option<(Vec<usize>, Base<'_>)> {
+    match lu {
+        Some(lu) => Some((order, Base::Lu(lu))),
+        None => {
+            let (tri, order) = TriBase::from_active(rows, &order, n)?;
+            Some((order, Base::Tri(tri)))
+        }
+    }
+}
+
+/// The dual simplex from the active set `order` (at the point `x`, which
+/// violates some rows) until no row is violated by more than
+/// [`FEASIBILITY_TOL_M`] (Lemke 1954; in the active-set form of Gill,
+/// Murray & Wright, "Practical Optimization", 1981, §5.8): the most
+/// violated row enters; the active row whose release raises it at the
+/// least cost in force per unit (the dual ratio test, forces clamped at 0)
+/// leaves, and the point moves along that release until the entering row
+/// holds. Every other active row stays exact. Returns the new active set,
+/// the exchanges and the work spent, or `None` when it cannot (no release
+/// raises the row, a singular update, the budget): the caller then starts
+/// cold.
+fn restore_feasibility(
+    c: &[[f64; 3]],
+    rows: &[PileRow],
+    order: Vec<usize>,
+    lu: Option<LuBase>,
+    mut x: Vec<f64>,
+    budget: Budget,
+) -> Option<(Vec<usize>, u32, u64)> {
+    let n = c.len();
+    let n3 = 3 * n;
+    let (mut active, mut base) = start_base(rows, order, lu, n)?;
+    let mut upd = Updates::new();
+    let mut in_active = vec![false; rows.len()];
+    for &id in &active {
+        in_active[id] = true;
+    }
+    let row_norm: Vec<f64> = rows
+        .iter()
+        .map(|r| {
+            let down = if r.down.is_some() { r.g_down } else { [0.0; 3] };
+            r.g_up.iter().chain(&down).fold(1.0f64, |m, v| m.max(v.abs()))
+        })
+        .collect();
+    let cvec: Vec<f64> = c.iter().flatten().copied().collect();
+    let (mut pivots, mut work) = (0u32, 0u64);
+    while pivots < budget.pivots && work < budget.work {
+        // Entering: the most violated row (scaled by its coefficients).
+        let mut enter: Option<(usize, f64)> = None;
+        for (id, r) in rows.iter().enumerate() {
+            if in_active[id] {
+                continue;
+            }
+            let v = (r.rhs - row_dot(r, &x)) / row_norm[id];
+            if v > FEASIBILITY_TOL_M && enter.is_none_or(|(_, best)| v > best) {
+                enter = Some((id, v));
+            }
+        }
+        work = work.saturating_add(rows.len() as u64 + n3 as u64 * (upd.len() as u64 + 4));
+        let Some((r, _)) = enter else {
+            return Some((active, pivots, work));
+        };
+        // How releasing each active row moves row r (α = B⁻ᵀ a_r), and
+        // what each release costs (the forces λ = B⁻ᵀ c).
+        let mut ar = vec![0.0; n3];
+        for (i, a) in row_vec(&rows[r]) {
+            ar[i] += a;
+        }
+        let alpha = upd.apply_t(base.solve_t(&ar));
+        let lam = upd.apply_t(base.solve_t(&cvec));
+        let amax = alpha.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut leave: Option<(usize, f64)> = None;
+        for (p, &a) in alpha.iter().enumerate() {
+            if a > STEP_EPS * amax {
+                let ratio = lam[p].max(0.0) / a;
+                if leave.is_none_or(|(_, best)| ratio < best) {
+                    leave = Some((p, ratio));
+                }
+            }
+        }
+        let (p, _) = leave?;
+        let mut e = vec![0.0; n3];
+        e[p] = 1.0;
+        let z = base.solve(&e);
+        let d = upd.apply(z.clone());
+        let ad = row_dot(&rows[r], &d);
+        if !(ad > 0.0) {
+            return None;
+        }
+        let t = (rows[r].rhs - row_dot(&rows[r], &x)) / ad;
+        for (xi, di) in x.iter_mut().zip(&d) {
+            *xi += t * di;
+        }
+        let swapped = upd.len() == 0 && rows[r].up == rows[active[p]].up && base.replace_own(p, r);
+        if !swapped {
+            let mut v = row_vec(&rows[r]);
+            v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
+            if !upd.push(&base, p, v, z) {
+                return None;
+            }
+        }
+        in_active[active[p]] = false;
+        in_active[r] = true;
+        active[p] = r;
+        pivots += 1;
+        if upd.len() >= REFACTOR_INTERVAL {
+            // Afresh, at the exact point of the new active set.
+            let (order, lu, exact) = active_point(rows, &active, n)?;
+            (active, base) = start_base(rows, order, lu, n)?;
+            x = exact;
+            upd = Updates::new();
+            in_active.iter_mut().for_each(|a| *a = false);
+            for &id in &active {
+                in_active[id] = true;
+            }
+        }
+    }
+    None
+}
+
 /// The cold start: each item on its own rows with the items below fixed.
 fn cold_start<'a>(c: &[[f64; 3]], rows: &'a [PileRow]) -> Result<(TriBase<'a>, Vec<f64>), PileLpError> {
     let n = c.len();
@@ -1028,19 +1180,18 @@ mod tests {
             .collect()
     }
 
-    #[test]
-    fn staircase_tips_onto_the_table() {
-        // Three unit-wide "cards" (1D in x, depth 1 in z) stepped 0.6: the
-        // top two overhang the first. Thickness 0.01.
-        let t = 0.01;
-        let w = 0.5;
+    /// Three unit-wide "cards" (1D in x, depth 1 in z, thickness 0.01)
+    /// stepped 0.6, each centre's height the objective: the objective and
+    /// rows (table corners, the overlap with the card below, slope bounds
+    /// `±slope` to keep the start LP bounded).
+    fn staircase(slope: f64) -> (Vec<[f64; 3]>, Vec<PileRow>) {
+        let (t, w) = (0.01, 0.5);
         let xs = [0.0, 0.6, 1.2];
         let mut rows = Vec::new();
         for (j, &x0) in xs.iter().enumerate() {
             let corners = [[x0 - w, -0.5], [x0 + w, -0.5], [x0 + w, 0.5], [x0 - w, 0.5]];
             rows.extend(table_rows(j, &corners));
             if j > 0 {
-                // On card j-1 over their overlap [x0 - w, xs[j-1] + w].
                 let (lo, hi) = (x0 - w, xs[j - 1] + w);
                 for &(px, pz) in &[(lo, -0.5), (hi, -0.5), (hi, 0.5), (lo, 0.5)] {
                     rows.push(PileRow {
@@ -1052,15 +1203,55 @@ mod tests {
                     });
                 }
             }
-            // Slope bounds keep the start LP bounded.
-            for (g, rhs) in
-                [([1.0, 0.0, 0.0], -1.0), ([-1.0, 0.0, 0.0], -1.0), ([0.0, 1.0, 0.0], -1.0), ([0.0, -1.0, 0.0], -1.0)]
-            {
-                rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs });
+            for g in [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]] {
+                rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs: -slope });
             }
         }
-        // Objective: height of each centre, weight 1.
-        let c: Vec<[f64; 3]> = xs.iter().map(|&x0| [x0, 0.0, 1.0]).collect();
+        (xs.iter().map(|&x0| [x0, 0.0, 1.0]).collect(), rows)
+    }
+
+    #[test]
+    fn a_warm_start_outside_a_shrunk_trust_region_walks_back_by_the_dual_simplex() {
+        // Solved with slopes up to 1, then the bounds shrink to 0.002 (an
+        // SLP round rejected): the old active set's point now violates
+        // them, and the dual simplex must bring it back to the new optimum.
+        let (c, wide) = staircase(1.0);
+        let first = solve_pile(&c, &wide, 200).unwrap();
+        assert!(first.optimal);
+        let (_, narrow) = staircase(0.002);
+        let old: Vec<f64> = first.x.iter().flatten().copied().collect();
+        let violation = narrow.iter().map(|r| r.rhs - row_dot(r, &old)).fold(0.0f64, f64::max);
+        assert!(violation > 100.0 * WARM_START_TOL_M, "the old point is not far outside: {violation}");
+        let ids: Vec<usize> = first.active.iter().map(|&(id, _)| id).collect();
+        let budget = Budget { pivots: 200, work: u64::MAX };
+        let warm = solve_pile_from(&c, &narrow, Some(&ids), budget).unwrap();
+        let cold = solve_pile_from(&c, &narrow, None, budget).unwrap();
+        assert!(warm.optimal && cold.optimal, "{warm:?} {cold:?}");
+        // The walk itself: from the old active set to one whose point every
+        // row accepts.
+        let (order, lu, x) = active_point(&narrow, &ids, 3).unwrap();
+        assert!(narrow.iter().any(|r| row_dot(r, &x) < r.rhs - WARM_START_TOL_M));
+        let (active, exchanges, _) = restore_feasibility(&c, &narrow, order, lu, x, budget).unwrap();
+        assert!(exchanges >= 1);
+        let (_, _, back) = active_point(&narrow, &active, 3).unwrap();
+        for r in &narrow {
+            assert!(row_dot(r, &back) >= r.rhs - 1e-12, "{r:?}");
+        }
+        let energy = |s: &PileSolution| -> f64 { s.x.iter().zip(&c).map(|(x, c)| dot3(*x, *c)).sum() };
+        assert!((energy(&warm) - energy(&cold)).abs() < 1e-9, "{} vs {}", energy(&warm), energy(&cold));
+        let flat: Vec<f64> = warm.x.iter().flatten().copied().collect();
+        for r in &narrow {
+            assert!(row_dot(r, &flat) >= r.rhs - FEASIBILITY_TOL_M - 2.0 * DEGENERACY_SHIFT_M, "{r:?}");
+        }
+        assert!(warm.active.iter().all(|&(_, l)| l >= -1e-12), "{:?}", warm.active);
+    }
+
+    #[test]
+    fn staircase_tips_onto_the_table() {
+        // Three unit-wide "cards" (1D in x, depth 1 in z) stepped 0.6: the
+        // top two overhang the first. Thickness 0.01.
+        let (w, xs) = (0.5, [0.0, 0.6, 1.2]);
+        let (c, rows) = staircase(1.0);
         let s = solve_pile(&c, &rows, 200).unwrap();
         assert!(s.optimal, "{s:?}");
         assert!(s.pivots > 0, "the sequential start is not an equilibrium");
