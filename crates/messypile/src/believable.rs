@@ -308,8 +308,9 @@ fn row_starts(n: usize, rows: &[PileRow]) -> Vec<usize> {
 }
 
 /// The rows of this round that stand for the previous round's active rows
-/// (same item, same kind and faces, nearest point within [`MATCH_DISTANCE_M`]), or `None`
-/// when any cannot be found.
+/// (same item, same kind and faces, nearest point within [`MATCH_DISTANCE_M`];
+/// else the item's nearest free row within it), or `None` when any cannot
+/// be found.
 fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[usize]) -> Option<Vec<usize>> {
     let mut out = Vec::with_capacity(prev.len());
     for (k, &up) in prev.iter().zip(prev_up) {
@@ -329,7 +330,29 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
                         }
                     }
                 }
-                best.map(|(id, _)| id)
+                // The face pair or the lower item can change between
+                // rounds (a tilt turns a side face up; another item now
+                // covers the point): then the item's nearest row within the
+                // distance that is not taken. The LP checks the warm point
+                // and walks back to feasibility from it if it must
+                // (measured: a 200-card deal 7 075 → 5 300 exchanges, thick
+                // 52 2 691 → 2 145).
+                best.or_else(|| {
+                    let mut near: Option<(usize, f64)> = None;
+                    for id in lo..hi {
+                        if let RowKind::Pair { point: p, .. } = kinds[id] {
+                            let d = (p - point).length_squared();
+                            if d < MATCH_DISTANCE_M * MATCH_DISTANCE_M
+                                && near.is_none_or(|(_, bd)| d < bd)
+                                && !out.contains(&id)
+                            {
+                                near = Some((id, d));
+                            }
+                        }
+                    }
+                    near
+                })
+                .map(|(id, _)| id)
             }
         };
         out.push(found?);
