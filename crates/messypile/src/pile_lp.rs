@@ -1022,8 +1022,8 @@ fn start_base(rows: &[PileRow], order: Vec<usize>, lu: Option<LuBase>, n: usize)
 /// [`FEASIBILITY_TOL_M`] (Lemke 1954; in the active-set form of Gill,
 /// Murray & Wright, "Practical Optimization", 1981, §5.8): the most
 /// violated row enters; the active row whose release raises it at the
-/// least cost in force per unit (the dual ratio test, forces clamped at 0)
-/// leaves, and the point moves along that release until the entering row
+/// least cost in force per unit (the dual ratio test, forces clamped at 0,
+/// Harris's two passes) leaves, and the point moves along that release until the entering row
 /// holds. Every other active row stays exact. Returns the new active set,
 /// the exchanges and the work spent, or `None` when it cannot (no release
 /// raises the row, a singular update, the budget): the caller then starts
@@ -1078,13 +1078,21 @@ fn restore_feasibility(
         let alpha = upd.apply_t(base.solve_t(&ar));
         let lam = upd.apply_t(base.solve_t(&cvec));
         let amax = alpha.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let mut leave: Option<(usize, f64)> = None;
+        // Harris's two passes, as in the primal ratio test: the largest
+        // cost per unit that keeps every force within a tolerance of ≥ 0,
+        // then, among the releases within it, the one that moves row r the
+        // most (tiny α make the active matrix near singular).
+        let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        let mut t_max = f64::INFINITY;
         for (p, &a) in alpha.iter().enumerate() {
             if a > STEP_EPS * amax {
-                let ratio = lam[p].max(0.0) / a;
-                if leave.is_none_or(|(_, best)| ratio < best) {
-                    leave = Some((p, ratio));
-                }
+                t_max = t_max.min((lam[p].max(0.0) + FORCE_EPS * wmax) / a);
+            }
+        }
+        let mut leave: Option<(usize, f64)> = None;
+        for (p, &a) in alpha.iter().enumerate() {
+            if a > STEP_EPS * amax && lam[p].max(0.0) / a <= t_max && leave.is_none_or(|(_, best)| a > best) {
+                leave = Some((p, a));
             }
         }
         let (p, _) = leave?;
