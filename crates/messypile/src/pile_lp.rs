@@ -110,6 +110,11 @@ pub const REFACTOR_INTERVAL: usize = 64;
 pub const SAFE_REFACTOR_INTERVAL: usize = 16;
 /// Size of the anti-degeneracy shift of the right-hand sides, metres.
 pub const DEGENERACY_SHIFT_M: f64 = 1e-12;
+/// A direction's part on one item smaller than this fraction of its
+/// largest entry is rounding, and is dropped (dimensionless; see the ratio
+/// test in [`solve_pile_from`]).
+const DIRECTION_ROUNDOFF: f64 = 1e-12;
+
 /// Degenerate pivots in a row before Bland's rule takes over.
 const DEGENERATE_RUN: u32 = 20;
 
@@ -849,6 +854,23 @@ pub fn solve_pile_from(
             work = work.saturating_add(n3 * (candidates as u64 - 1) * (upd.len() as u64 + 2));
         }
         let dnorm = d.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+        // Items the step moves only by rounding (the solves leave ~1e-16 ×
+        // ‖d‖ where the exact direction is 0: releasing a support moves the
+        // item and what rests on it, nothing else) do not move: their rows
+        // then stay out of the ratio test. Measured on a 200-card deal's
+        // first LP: of 200 items per exchange, 116 moved by less than
+        // 1e-12 ‖d‖, 79 by more than 1e-6 ‖d‖. The active rows they share
+        // with moving items drift by at most that part of the step, far
+        // below FEASIBILITY_TOL_M. Over deal, fan, mixed and thick piles
+        // (`examples/probe`, seeds 1–6 at 52, 1–2 at 200): 1.21 → 1.07 s
+        // and 12.2 → 10.3 s in all (1e-14: 1.27 and 16.8 s; 1e-10: 1.21
+        // and 10.3 s).
+        for j in 0..n {
+            let m = d[3 * j].abs().max(d[3 * j + 1].abs()).max(d[3 * j + 2].abs());
+            if m < DIRECTION_ROUNDOFF * dnorm {
+                d[3 * j..3 * j + 3].fill(0.0);
+            }
+        }
         // Harris's two-pass ratio test (Harris 1973): first the longest step
         // that keeps every row within the feasibility tolerance, then, among
         // the rows that block within it, the one with the largest |a·d| — a
