@@ -207,9 +207,17 @@ impl<'a> TriBase<'a> {
 
     /// Solves `B₀ y = r` (forward, items in placement order).
     fn solve(&self, r: &[f64]) -> Vec<f64> {
+        self.solve_from(r, 0)
+    }
+
+    /// [`Self::solve`] for an `r` that is zero on every item before
+    /// `first`: so is `y` (rows only look down, at earlier items), and the
+    /// substitution starts there. A release near the top of a tall pile
+    /// then costs what lies above it, not the whole pile.
+    fn solve_from(&self, r: &[f64], first: usize) -> Vec<f64> {
         let n = self.inv.len();
         let mut y = vec![0.0; 3 * n];
-        for j in 0..n {
+        for j in first..n {
             let mut b = [0.0; 3];
             for k in 0..3 {
                 let p = 3 * j + k;
@@ -437,10 +445,13 @@ impl Base<'_> {
         }
     }
 
-    fn solve(&self, r: &[f64]) -> Vec<f64> {
+    /// `B₀⁻¹ e_p`.
+    fn solve_unit(&self, p: usize) -> Vec<f64> {
+        let mut e = vec![0.0; self.n3()];
+        e[p] = 1.0;
         match self {
-            Self::Tri(t) => t.solve(r),
-            Self::Lu(d) => d.solve(r),
+            Self::Tri(t) => t.solve_from(&e, p / 3),
+            Self::Lu(d) => d.solve(&e),
         }
     }
 
@@ -831,9 +842,7 @@ pub fn solve_pile_from(
         // (Σ weightⱼ |δeⱼ|: how much of the pile moves, and how far).
         // (With B₀⁻¹ e_p, which an exchange's update needs again.)
         let direction = |p: usize| {
-            let mut e = vec![0.0; 3 * n];
-            e[p] = 1.0;
-            let z = base.solve(&e);
+            let z = base.solve_unit(p);
             (upd.apply(z.clone()), z)
         };
         let candidates = if bland { 1 } else { n_leave };
@@ -1118,9 +1127,7 @@ fn restore_feasibility(
             }
         }
         let (p, _) = leave?;
-        let mut e = vec![0.0; n3];
-        e[p] = 1.0;
-        let z = base.solve(&e);
+        let z = base.solve_unit(p);
         let d = upd.apply(z.clone());
         let ad = row_dot(&rows[r], &d);
         if !(ad > 0.0) {
