@@ -128,6 +128,10 @@ const DEGENERATE_RUN: u32 = 20;
 /// these; 8 fewer exchanges on some but dearer ones.
 const LEAVE_CANDIDATES: usize = 4;
 
+/// A further candidate is priced only when its force is at least this
+/// fraction of the most negative one among them (dimensionless).
+const PRICE_FRACTION: f64 = 1e-6;
+
 /// "No item" in a packed row (the table). Items are fewer than
 /// `MAX_ITEMS` (10⁵), far below it.
 const NO_ITEM: u32 = u32::MAX;
@@ -853,7 +857,11 @@ pub fn solve_pile_from(
                 l / moved.max(f64::MIN_POSITIVE)
             };
             let mut best = score(leave[0].1, &d);
-            for &(q, l) in &leave[1..candidates] {
+            // Candidates whose force is negative only by a hair are not
+            // worth a solve each (a 10 000-card stack kept three at ~−1e-10
+            // weights in its list for thousands of exchanges, never chosen).
+            let lmin = leave[..candidates].iter().fold(0.0f64, |m, e| m.min(e.1));
+            for &(q, l) in leave[1..candidates].iter().filter(|e| e.1 <= PRICE_FRACTION * lmin) {
                 let (dq, zq) = direction(q);
                 let sq = score(l, &dq);
                 if sq < best {
