@@ -132,6 +132,14 @@ const LEAVE_CANDIDATES: usize = 4;
 /// fraction of the most negative one among them (dimensionless).
 const PRICE_FRACTION: f64 = 1e-6;
 
+/// ... and only when its item lies at most this many places below the
+/// first candidate's: a deeper one costs a solve through everything above
+/// it. Measured (`examples/probe` over deal, fan, mixed and thick, seeds
+/// 1–6 at 52 and 1–2 at 200, in all; and the aligned 10 000-card stack):
+/// no limit 0.99 s, 9.1 s, 10.9 s; 8 items 1.00 s, 6.8 s, 9.9 s; 4 items
+/// 0.90 s, 7.8 s, 10.5 s; 32 items 0.94 s, 7.8 s, 10.7 s.
+const PRICE_SPAN_ITEMS: usize = 8;
+
 /// "No item" in a packed row (the table). Items are fewer than
 /// `MAX_ITEMS` (10⁵), far below it.
 const NO_ITEM: u32 = u32::MAX;
@@ -861,7 +869,11 @@ pub fn solve_pile_from(
             // worth a solve each (a 10 000-card stack kept three at ~−1e-10
             // weights in its list for thousands of exchanges, never chosen).
             let lmin = leave[..candidates].iter().fold(0.0f64, |m, e| m.min(e.1));
-            for &(q, l) in leave[1..candidates].iter().filter(|e| e.1 <= PRICE_FRACTION * lmin) {
+            let top = rows[active[leave[0].0]].up;
+            let priced = |e: &&(usize, f64)| {
+                e.1 <= PRICE_FRACTION * lmin && rows[active[e.0]].up + PRICE_SPAN_ITEMS >= top
+            };
+            for &(q, l) in leave[1..candidates].iter().filter(priced) {
                 let (dq, zq) = direction(q);
                 let sq = score(l, &dq);
                 if sq < best {

@@ -167,7 +167,7 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-const BELIEVABLE_CORPUS_HASH: u64 = 0x15b8_275f_0dac_2fd6;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x9acd_5855_1229_b466;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
