@@ -604,6 +604,16 @@ impl Updates {
     }
 }
 
+/// Each row's largest coefficient (at least 1), the scale of its a·d.
+fn row_norms(rows: &[PileRow]) -> Vec<f64> {
+    rows.iter()
+        .map(|r| {
+            let down = if r.down.is_some() { r.g_down } else { [0.0; 3] };
+            r.g_up.iter().chain(&down).fold(1.0f64, |m, v| m.max(v.abs()))
+        })
+        .collect()
+}
+
 /// The sparse full-length vector of row `r`.
 fn row_vec(r: &PileRow) -> Vec<(usize, f64)> {
     let mut v: Vec<(usize, f64)> = (0..3).map(|k| (3 * r.up + k, r.g_up[k])).collect();
@@ -742,14 +752,7 @@ pub fn solve_pile_from(
     let mut stamp = vec![0u32; rows.len()];
     let mut touched: Vec<usize> = Vec::new();
     let mut moved = vec![false; n];
-    // Each row's largest coefficient (at least 1), the scale of its a·d.
-    let row_norm: Vec<f64> = rows
-        .iter()
-        .map(|r| {
-            let down = if r.down.is_some() { r.g_down } else { [0.0; 3] };
-            r.g_up.iter().chain(&down).fold(1.0f64, |m, v| m.max(v.abs()))
-        })
-        .collect();
+    let row_norm = row_norms(rows);
     for &id in &active {
         in_active[id] = true;
     }
@@ -870,9 +873,8 @@ pub fn solve_pile_from(
             // weights in its list for thousands of exchanges, never chosen).
             let lmin = leave[..candidates].iter().fold(0.0f64, |m, e| m.min(e.1));
             let top = rows[active[leave[0].0]].up;
-            let priced = |e: &&(usize, f64)| {
-                e.1 <= PRICE_FRACTION * lmin && rows[active[e.0]].up + PRICE_SPAN_ITEMS >= top
-            };
+            let priced =
+                |e: &&(usize, f64)| e.1 <= PRICE_FRACTION * lmin && rows[active[e.0]].up + PRICE_SPAN_ITEMS >= top;
             for &(q, l) in leave[1..candidates].iter().filter(priced) {
                 let (dq, zq) = direction(q);
                 let sq = score(l, &dq);
@@ -1095,13 +1097,7 @@ fn restore_feasibility(
     for &id in &active {
         in_active[id] = true;
     }
-    let row_norm: Vec<f64> = rows
-        .iter()
-        .map(|r| {
-            let down = if r.down.is_some() { r.g_down } else { [0.0; 3] };
-            r.g_up.iter().chain(&down).fold(1.0f64, |m, v| m.max(v.abs()))
-        })
-        .collect();
+    let row_norm = row_norms(rows);
     let cvec: Vec<f64> = c.iter().flatten().copied().collect();
     let (mut pivots, mut work) = (0u32, 0u64);
     while pivots < budget.pivots && work < budget.work {
