@@ -442,11 +442,11 @@ pub fn write_layout(pile: &Pile, layout: &Layout) -> String {
 ///             "max_settle_m": 0, "unsettled": 0, "past_friction": ["QS"] }
 /// ```
 ///
-/// (the fields of [`crate::BelievableReport`], lengths in metres, and the
+/// (the fields of [`crate::believable::BelievableReport`], lengths in metres, and the
 /// ids of [`Layout::past_friction`]). An item's `contacts` is a list of
 /// `{ "below": "7H", "point": [x, y, z], "force": 0.42 }`: the item below
 /// (`null`: the table), the world point, and the vertical force in units of
-/// the item's weight ([`crate::ContactForce`]). Readers accept and ignore
+/// the item's weight ([`crate::believable::ContactForce`]). Readers accept and ignore
 /// both, so a written layout reads back as a scene or a layout.
 #[must_use]
 pub fn write_layout_with(pile: &Pile, layout: &Layout, contacts: bool) -> String {
