@@ -313,49 +313,43 @@ fn row_starts(n: usize, rows: &[PileRow]) -> Vec<usize> {
 /// be found.
 fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[usize]) -> Option<Vec<usize>> {
     let mut out = Vec::with_capacity(prev.len());
+    let mut taken = vec![false; kinds.len()];
     for (k, &up) in prev.iter().zip(prev_up) {
         let (lo, hi) = (start[up], start[up + 1]);
         let found = match *k {
             RowKind::Table(c) => (lo..lo + 4).find(|&id| matches!(kinds[id], RowKind::Table(cc) if cc == c)),
             RowKind::Bound(b) => (lo + 4..lo + 9).find(|&id| matches!(kinds[id], RowKind::Bound(bb) if bb == b)),
             RowKind::Pair { below, point, faces } => {
-                let mut best: Option<(usize, f64)> = None;
+                // The nearest row of the same lower item and faces; failing
+                // that (the face pair or the lower item can change between
+                // rounds: a tilt turns a side face up, another item now
+                // covers the point) the item's nearest row that is not
+                // taken. Both within the distance, in one pass. The LP
+                // checks the warm point and walks back to feasibility from
+                // it if it must (measured: a 200-card deal 7 075 → 5 300
+                // exchanges, thick 52 2 691 → 2 145).
+                let mut exact: Option<(usize, f64)> = None;
+                let mut near: Option<(usize, f64)> = None;
                 for id in lo..hi {
                     if let RowKind::Pair { below: b, point: p, faces: f } = kinds[id] {
-                        if b == below && f == faces {
-                            let d = (p - point).length_squared();
-                            if d < MATCH_DISTANCE_M * MATCH_DISTANCE_M && best.is_none_or(|(_, bd)| d < bd) {
-                                best = Some((id, d));
-                            }
+                        let d = (p - point).length_squared();
+                        if d >= MATCH_DISTANCE_M * MATCH_DISTANCE_M {
+                            continue;
+                        }
+                        if b == below && f == faces && exact.is_none_or(|(_, bd)| d < bd) {
+                            exact = Some((id, d));
+                        }
+                        if !taken[id] && near.is_none_or(|(_, bd)| d < bd) {
+                            near = Some((id, d));
                         }
                     }
                 }
-                // The face pair or the lower item can change between
-                // rounds (a tilt turns a side face up; another item now
-                // covers the point): then the item's nearest row within the
-                // distance that is not taken. The LP checks the warm point
-                // and walks back to feasibility from it if it must
-                // (measured: a 200-card deal 7 075 → 5 300 exchanges, thick
-                // 52 2 691 → 2 145).
-                best.or_else(|| {
-                    let mut near: Option<(usize, f64)> = None;
-                    for id in lo..hi {
-                        if let RowKind::Pair { point: p, .. } = kinds[id] {
-                            let d = (p - point).length_squared();
-                            if d < MATCH_DISTANCE_M * MATCH_DISTANCE_M
-                                && near.is_none_or(|(_, bd)| d < bd)
-                                && !out.contains(&id)
-                            {
-                                near = Some((id, d));
-                            }
-                        }
-                    }
-                    near
-                })
-                .map(|(id, _)| id)
+                exact.or(near).map(|(id, _)| id)
             }
         };
-        out.push(found?);
+        let id = found?;
+        taken[id] = true;
+        out.push(id);
     }
     Some(out)
 }

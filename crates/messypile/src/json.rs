@@ -471,37 +471,52 @@ pub fn write_layout_with(pile: &Pile, layout: &Layout, contacts: bool) -> String
         }
         out.push_str("]},\n");
     }
-    out.push_str("\"items\":[\n");
-    for (k, (item, result)) in items.iter().zip(&layout.items).enumerate() {
-        write_item_fields(&mut out, item);
-        out.push_str(",\"position\":");
-        nums(&mut out, &result.pose.position.to_array());
-        out.push_str(",\"rotation\":");
-        nums(&mut out, &result.pose.rotation.to_array());
-        if contacts && layout.report.is_some() {
-            out.push_str(",\"contacts\":[");
-            for (c, f) in result.contacts.iter().enumerate() {
-                if c > 0 {
-                    out.push(',');
-                }
-                out.push_str("{\"below\":");
-                match f.below {
-                    Some(b) => out.push_str(&Value::from(items[b].id.as_str()).to_string()),
-                    None => out.push_str("null"),
-                }
-                out.push_str(",\"point\":");
-                nums(&mut out, &f.point.to_array());
-                out.push_str(",\"force\":");
-                num(&mut out, f.force);
-                out.push('}');
-            }
-            out.push(']');
+    let with_contacts = contacts && layout.report.is_some();
+    write_items(&mut out, items, layout.poses(), |out, k| {
+        if !with_contacts {
+            return;
         }
+        out.push_str(",\"contacts\":[");
+        for (c, f) in layout.items[k].contacts.iter().enumerate() {
+            if c > 0 {
+                out.push(',');
+            }
+            out.push_str("{\"below\":");
+            match f.below {
+                Some(b) => out.push_str(&Value::from(items[b].id.as_str()).to_string()),
+                None => out.push_str("null"),
+            }
+            out.push_str(",\"point\":");
+            nums(out, &f.point.to_array());
+            out.push_str(",\"force\":");
+            num(out, f.force);
+            out.push('}');
+        }
+        out.push(']');
+    });
+    out
+}
+
+/// The `"items"` array of a layout and the closing brace: per item its
+/// fields, `position` and `rotation`, then whatever `extra` writes for it.
+fn write_items(
+    out: &mut String,
+    items: &[Item],
+    poses: impl IntoIterator<Item = Pose3>,
+    mut extra: impl FnMut(&mut String, usize),
+) {
+    out.push_str("\"items\":[\n");
+    for (k, (item, pose)) in items.iter().zip(poses).enumerate() {
+        write_item_fields(out, item);
+        out.push_str(",\"position\":");
+        nums(out, &pose.position.to_array());
+        out.push_str(",\"rotation\":");
+        nums(out, &pose.rotation.to_array());
+        extra(out, k);
         out.push('}');
         out.push_str(if k + 1 < items.len() { ",\n" } else { "\n" });
     }
     out.push_str("]}\n");
-    out
 }
 
 /// Writes items with given poses (from any source, e.g. a physics engine).
@@ -511,17 +526,7 @@ pub fn write_poses(items: &[Item], poses: impl IntoIterator<Item = Pose3>, mode:
     if let Some(m) = mode {
         let _ = write!(out, "\"mode\":\"{}\",", m.name());
     }
-    out.push_str("\"items\":[\n");
-    for (k, (item, pose)) in items.iter().zip(poses).enumerate() {
-        write_item_fields(&mut out, item);
-        out.push_str(",\"position\":");
-        nums(&mut out, &pose.position.to_array());
-        out.push_str(",\"rotation\":");
-        nums(&mut out, &pose.rotation.to_array());
-        out.push('}');
-        out.push_str(if k + 1 < items.len() { ",\n" } else { "\n" });
-    }
-    out.push_str("]}\n");
+    write_items(&mut out, items, poses, |_, _| {});
     out
 }
 

@@ -120,8 +120,9 @@ const DEGENERATE_RUN: u32 = 20;
 
 /// How many of the leading candidates to leave (in the top-down order) are
 /// priced by their edge (see the leaving rule in [`solve_pile_from`]).
-/// Measured (`examples/probe`, seed 1 unless said, exchanges over all
-/// rounds, before → after): deal 52 271 → 145 (seeds 2, 3: 296 → 244,
+/// Measured when it came in (`examples/probe`, seed 1 unless said,
+/// exchanges over all rounds, before → after; BENCHMARKS.md has the figures
+/// of the finished solver): deal 52 271 → 145 (seeds 2, 3: 296 → 244,
 /// 73 → 70), fan 52 1 145 → 360, mixed 52 1 664 → 780 (seed 2: 3 089 →
 /// 1 665), thick 52 17 129 → 7 282, deal 200 17 401 → 7 075, mixed 200
 /// 101 561 → 55 902. 3 and 6 candidates were worse than 4 on most of
@@ -653,8 +654,8 @@ pub struct Budget {
 /// of a nearby LP): a warm start that usually needs only a few exchanges.
 /// Rows its point violates by at most [`WARM_START_TOL_M`] (linearisation
 /// error) are relaxed to it; from a point further out the dual simplex
-/// first walks back to feasibility (measured, `examples/probe`, exchanges
-/// over all rounds: thick 52 7 282 → 2 691, mixed 52 seed 2 1 665 → 729,
+/// first walks back to feasibility (measured when it came in,
+/// `examples/probe`, exchanges over all rounds: thick 52 7 282 → 2 691, mixed 52 seed 2 1 665 → 729,
 /// mixed 200 55 902 → 22 067; fan 52 360 → 408). Falls back to the cold
 /// start when those rows are singular or the walk fails.
 ///
@@ -877,12 +878,13 @@ pub fn solve_pile_from(
                 |e: &&(usize, f64)| e.1 <= PRICE_FRACTION * lmin && rows[active[e.0]].up + PRICE_SPAN_ITEMS >= top;
             for &(q, l) in leave[1..candidates].iter().filter(priced) {
                 let (dq, zq) = direction(q);
+                // Each priced candidate costs a solve and a correction.
+                work = work.saturating_add(n3 * (upd.len() as u64 + 2));
                 let sq = score(l, &dq);
                 if sq < best {
                     (best, p, d, z) = (sq, q, dq, zq);
                 }
             }
-            work = work.saturating_add(n3 * (candidates as u64 - 1) * (upd.len() as u64 + 2));
         }
         let dnorm = d.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
         // Items the step moves only by rounding (the solves leave ~1e-16 ×
@@ -1013,27 +1015,46 @@ pub fn solve_pile_from(
                 rhs[id] = v;
             }
         }
-        // Row at position p changes from rows[active[p]] to rows[s]. When
-        // an item only swaps one of its own supports for another and no
-        // correction is pending, the start matrix stays block-triangular:
-        // update it in place (O(1)) instead of growing the correction.
-        let swapped = upd.len() == 0 && rows[s].up == rows[active[p]].up && base.replace_own(p, s);
-        if !swapped {
-            let mut v = row_vec(&rows[s]);
-            v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
-            if !upd.push(&base, p, v, z) {
-                break;
-            }
+        // Row s takes position p.
+        if !exchange(rows, &mut base, &mut upd, &mut active, &mut in_active, p, s, z) {
+            break;
         }
-        in_active[active[p]] = false;
-        in_active[s] = true;
-        active[p] = s;
         pivots += 1;
         degenerate = if t <= tie { degenerate + 1 } else { 0 };
         lam = upd.apply_t(base.solve_t(&cvec));
     }
     let xs = (0..n).map(|j| [x[3 * j], x[3 * j + 1], x[3 * j + 2]]).collect();
     Ok(PileSolution { x: xs, active: active.into_iter().zip(lam).collect(), pivots, optimal })
+}
+
+/// Row `s` takes the place of the active row at position `p` (`z` is
+/// `B₀⁻¹ e_p`). When an item only swaps one of its own supports for another
+/// and no correction is pending, the start matrix stays block-triangular:
+/// it is updated in place (O(1)) instead of growing the correction. False
+/// when the correction would be (near) singular; nothing changes then.
+#[allow(clippy::too_many_arguments)]
+fn exchange(
+    rows: &[PileRow],
+    base: &mut Base<'_>,
+    upd: &mut Updates,
+    active: &mut [usize],
+    in_active: &mut [bool],
+    p: usize,
+    s: usize,
+    z: Vec<f64>,
+) -> bool {
+    let swapped = upd.len() == 0 && rows[s].up == rows[active[p]].up && base.replace_own(p, s);
+    if !swapped {
+        let mut v = row_vec(&rows[s]);
+        v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
+        if !upd.push(base, p, v, z) {
+            return false;
+        }
+    }
+    in_active[active[p]] = false;
+    in_active[s] = true;
+    active[p] = s;
+    true
 }
 
 /// The point where the rows `w` (3 per item's worth) hold with equality,
@@ -1076,8 +1097,8 @@ fn start_base(rows: &[PileRow], order: Vec<usize>, lu: Option<LuBase>, n: usize)
 /// Murray & Wright, "Practical Optimization", 1981, §5.8): the most
 /// violated row enters; the active row whose release raises it at the
 /// least cost in force per unit (the dual ratio test, forces clamped at 0,
-/// Harris's two passes) leaves, and the point moves along that release until the entering row
-/// holds. Every other active row stays exact. Returns the new active set,
+/// Harris's two passes) leaves, and the point moves along that release
+/// until the entering row holds. Every other active row stays exact. Returns the new active set,
 /// the exchanges and the work spent, or `None` when it cannot (no release
 /// raises the row, a singular update, the budget): the caller then starts
 /// cold.
@@ -1099,6 +1120,7 @@ fn restore_feasibility(
     }
     let row_norm = row_norms(rows);
     let cvec: Vec<f64> = c.iter().flatten().copied().collect();
+    let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
     let (mut pivots, mut work) = (0u32, 0u64);
     while pivots < budget.pivots && work < budget.work {
         // Entering: the most violated row (scaled by its coefficients).
@@ -1129,7 +1151,6 @@ fn restore_feasibility(
         // cost per unit that keeps every force within a tolerance of ≥ 0,
         // then, among the releases within it, the one that moves row r the
         // most (tiny α make the active matrix near singular).
-        let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
         let mut t_max = f64::INFINITY;
         for (p, &a) in alpha.iter().enumerate() {
             if a > STEP_EPS * amax {
@@ -1153,17 +1174,9 @@ fn restore_feasibility(
         for (xi, di) in x.iter_mut().zip(&d) {
             *xi += t * di;
         }
-        let swapped = upd.len() == 0 && rows[r].up == rows[active[p]].up && base.replace_own(p, r);
-        if !swapped {
-            let mut v = row_vec(&rows[r]);
-            v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
-            if !upd.push(&base, p, v, z) {
-                return None;
-            }
+        if !exchange(rows, &mut base, &mut upd, &mut active, &mut in_active, p, r, z) {
+            return None;
         }
-        in_active[active[p]] = false;
-        in_active[r] = true;
-        active[p] = r;
         pivots += 1;
         if upd.len() >= REFACTOR_INTERVAL {
             // Afresh, at the exact point of the new active set.
