@@ -31,6 +31,38 @@
 //! fixed 2D poses. Whether friction (μ) can take them is what
 //! [`crate::equilibrium`] checks; on steep blocks it sometimes cannot.
 //!
+//! **The vertical-force polish.** A frictionless optimum is not yet a pile
+//! that friction holds: its horizontal thrusts are taken by the fixed 2D
+//! poses, and with the poses free only friction at the contacts can take
+//! them, which moves where the normal forces must act. The moment of a
+//! thrust about a tilted card is its force times the card's vertical arm
+//! (up to the card's half-size times its slope, a few millimetres, not its
+//! 0.3 mm thickness), and the LP puts its forces at the edges of their
+//! contacts, so no margin is left: a 52-card fan came out with 51 cards
+//! each 0.3 % out of balance (`imbalance` ≈ 0.003 > 1e-3), a 200-card fan
+//! with 170 of 200 (seed 1). So once the frictionless SLP has converged,
+//! the rows of thin items ([`THIN_ITEM_RATIO`]: cards) are linearised
+//! again as the vertical displacement of the material point at each
+//! contact (central differences of the material point, not of the face's
+//! height at a fixed table point): each multiplier is then a *vertical*
+//! force, whose horizontal part is zero, so nothing is left for the 2D
+//! poses to take and the LP's balance of vertical forces and torques is
+//! the whole 3D balance (friction holds any vertical force on a face
+//! tilted less than atan μ). This linearisation of the gaps is exact only
+//! to first order in the slopes (it ignores the contact's horizontal slip),
+//! so it is not used from the flat start: from there, tall piles zig-zag
+//! (a 200-card fan did not converge in 24 rounds), and the energy no
+//! longer decreases monotonically (a vertical-force equilibrium is not the
+//! frictionless minimum), so polish rounds are accepted whenever their LP
+//! is solved and end when the step is below [`CONVERGED_STEP`]; if that
+//! does not happen within [`POLISH_ROUNDS`], the frictionless optimum is
+//! returned. Measured with the exact-cone check (believable, seeds 0–41 at
+//! 52 and 0–9 at 100, 0–5 at 200): fans 61 → 0 of 2 184 items out at 52,
+//! 19 → 0 of 1 000 at 100, 564 → 16 of 1 200 at 200 (all 16 reported past
+//! friction); deals 4 → 2 at 100, 6 → 0 at 200; the thick family unchanged
+//! (its thick items are not thin, and most of its piles end at the round
+//! bound before any polish).
+//!
 //! A final exact pass ([`crate::check`]'s separating-axis test) lifts each
 //! item, in placement order, along its normal by whatever penetration the
 //! linearisation left, so no output ever intersects.
@@ -46,6 +78,18 @@ use crate::layout::{pose_on_plane, Config};
 use crate::pile_lp::{solve_pile_from, Budget, PileRow};
 use crate::polygon::{convex_hull_indices, ConvexPolygon};
 use crate::spatial::{Bounds2, Grid};
+
+/// Items no thicker than this fraction of their smaller horizontal size
+/// are thin (dimensionless): the vertical-force polish linearises their
+/// rows (module doc). A poker card is 0.005, a token 0.12, a tile 0.2, a
+/// die 1: the polish's first-order error grows with the thickness, and a
+/// thick item's side faces carry loads that are not vertical.
+pub const THIN_ITEM_RATIO: f64 = 0.05;
+
+fn is_thin(item: &Item) -> bool {
+    let size = item.bbox.size();
+    size.y <= THIN_ITEM_RATIO * size.x.min(size.z)
+}
 
 /// Step of the central differences on the slopes (dimensionless): the
 /// truncation error is O(step²) ≈ 1e-12 relative, the rounding error
@@ -150,20 +194,38 @@ struct Face {
     side: bool,
     /// Which face (0..6).
     id: usize,
+    /// The item's poses at θ, a±δ, b±δ (the planes' poses).
+    poses: [Pose3; 5],
+    /// Rows on this face carry vertical forces (the polish, module doc).
+    vertical: bool,
 }
 
 impl Face {
     /// Height at `v` and its gradient in θ.
     fn linear(&self, item: &Item, th: Theta, v: Vec2) -> (f64, [f64; 3]) {
-        if self.bottom {
+        if self.bottom && !self.vertical {
             let (dx, dz) = (v.x - item.pose.x, v.z - item.pose.z);
             return (th[0] * dx + th[1] * dz + th[2], [dx, dz, 1.0]);
+        }
+        let h0 = if self.bottom {
+            let (dx, dz) = (v.x - item.pose.x, v.z - item.pose.z);
+            th[0] * dx + th[1] * dz + th[2]
+        } else {
+            self.planes[0].height_at(v)
+        };
+        if self.vertical {
+            // The material point at the contact, and how far up it moves.
+            let local = self.poses[0].inverse_transform_point(Vec3::new(v.x, h0, v.z));
+            let y = |k: usize| self.poses[k].transform_point(local).y;
+            let ga = (y(1) - y(2)) / (2.0 * SLOPE_STEP);
+            let gb = (y(3) - y(4)) / (2.0 * SLOPE_STEP);
+            return (h0, [ga, gb, 1.0]);
         }
         let h = |k: usize| self.planes[k].height_at(v);
         let ga = (h(1) - h(2)) / (2.0 * SLOPE_STEP);
         let gb = (h(3) - h(4)) / (2.0 * SLOPE_STEP);
         // A vertical move of the item moves every face by the same amount.
-        (h(0), [ga, gb, 1.0])
+        (h0, [ga, gb, 1.0])
     }
 }
 
@@ -191,7 +253,7 @@ struct Faces {
     shadow: Option<ConvexPolygon>,
 }
 
-fn faces(item: &Item, th: Theta) -> Faces {
+fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
     let thetas = [
         th,
         [th[0] + SLOPE_STEP, th[1], th[2]],
@@ -204,6 +266,7 @@ fn faces(item: &Item, th: Theta) -> Faces {
     let world: [Vec3; 8] = local.map(|c| poses[0].transform_point(c));
     let mut up = Vec::new();
     let mut down = Vec::new();
+    let vertical = vertical && is_thin(item);
     for axis in 0..3 {
         for positive in [false, true] {
             let idx = face_corners(axis, positive);
@@ -236,6 +299,8 @@ fn faces(item: &Item, th: Theta) -> Faces {
                 bottom: axis == 1 && !positive,
                 side: axis != 1,
                 id: 2 * axis + usize::from(positive),
+                poses,
+                vertical,
             };
             if n.y > 0.0 {
                 up.push(face);
@@ -355,10 +420,17 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
 }
 
 /// Builds the linearised rows at `th` (in increments δθ), with pruning.
-fn build_rows(items: &[Item], th: &[Theta], trust: &[f64], rows: &mut Vec<PileRow>, kinds: &mut Vec<RowKind>) {
+fn build_rows(
+    items: &[Item],
+    th: &[Theta],
+    trust: &[f64],
+    vertical: bool,
+    rows: &mut Vec<PileRow>,
+    kinds: &mut Vec<RowKind>,
+) {
     rows.clear();
     kinds.clear();
-    let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t)).collect();
+    let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t, vertical)).collect();
     // Candidate pairs: overlapping bounds of the shadows.
     // Heights do not matter for "overlap in the table plane": the boxes'
     // bounds in x and z, streamed most recent first by a grid (memory O(N);
@@ -605,8 +677,14 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let mut prev_up: Vec<usize> = Vec::new();
     let total_mass: f64 = items.iter().map(|it| it.mass).sum();
     let mut stalled = 0u32;
-    for iter in 0..config.max_iterations.max(1) {
-        build_rows(items, &th, &trust, &mut rows, &mut kinds);
+    let mut vertical = false;
+    let any_thin = items.iter().any(is_thin);
+    let mut plane_best: Option<Snapshot> = None;
+    for iter in 0..config.max_iterations.max(1) + POLISH_ROUNDS {
+        if iter == config.max_iterations.max(1) && !vertical {
+            break;
+        }
+        build_rows(items, &th, &trust, vertical, &mut rows, &mut kinds);
         // Warm start from the previous round's active rows, where they can
         // all be found again (the optimum moves little between rounds).
         let start = row_starts(n, &rows);
@@ -642,7 +720,8 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         // judged by the same merit, but never widens a trust region.
         let cand_merit = merit(items, &cand);
         let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).fold(0.0, f64::max);
-        let accept = (iter == 0 && round.optimal)
+        // A polish round has no merit to lower (module doc).
+        let accept = ((iter == 0 || vertical) && round.optimal)
             || cand_merit <= *current_merit.get_or_insert_with(|| merit(items, &th)) + slack;
         if accept {
             for j in 0..n {
@@ -658,15 +737,20 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             best = (cand_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
             // The report describes the state returned: was its LP solved?
             report.optimal = round.optimal;
-            if iter > 0 && round.optimal && biggest < CONVERGED_STEP {
-                report.converged = true;
-                break;
-            }
+            let done = iter > 0 && round.optimal && biggest < CONVERGED_STEP;
             // Solved rounds that no longer lower the merit measurably: the
             // steps only zig-zag about a local optimum (a 100-card deal ran
             // its 24 rounds changing the merit by < 1e-5 each).
             stalled = if iter > 0 && round.optimal && gain < STALLED_GAIN_M * total_mass { stalled + 1 } else { 0 };
-            if stalled >= STALLED_ROUNDS {
+            // The frictionless optimum: polish it (module doc), unless no
+            // item is thin.
+            if !vertical && (done || stalled >= STALLED_ROUNDS) && any_thin {
+                vertical = true;
+                plane_best = Some(best.clone());
+                stalled = 0;
+                continue;
+            }
+            if done || (!vertical && stalled >= STALLED_ROUNDS) {
                 report.converged = true;
                 break;
             }
@@ -679,6 +763,13 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
                 report.converged = round.optimal;
                 break;
             }
+        }
+    }
+    // A polish that did not settle: the frictionless optimum stands.
+    if vertical && !report.converged {
+        if let Some(b) = plane_best {
+            best = b;
+            report.converged = true;
         }
     }
     if best.0.is_finite() {
@@ -715,6 +806,12 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     }
     (poses, per, report)
 }
+
+/// Rounds the vertical-force polish may take after the frictionless SLP
+/// has converged (beyond [`Config::max_iterations`](crate::Config)).
+/// Measured on 52-card piles, seeds 0–41: rounds per layout, median (worst),
+/// fans 5 (16) → 6 (32), deals 3 (4) → 4 (7).
+pub const POLISH_ROUNDS: u32 = 8;
 
 /// The merit of a state: potential energy (Σ mass × height of the centre of
 /// mass) plus [`PENETRATION_PENALTY`] × Σ mass × exact penetration (into

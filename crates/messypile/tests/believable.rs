@@ -167,7 +167,7 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-const BELIEVABLE_CORPUS_HASH: u64 = 0x9acd_5855_1229_b466;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x4a0d_f387_b346_7157;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -310,4 +310,20 @@ fn card_piles_come_to_rest_on_contacts_alone() {
             assert_eq!(r.unsettled, 0, "{} seed {seed}: {r:?}", family.name());
         }
     }
+}
+
+/// A 52-card fan (`Family::Fan`, seed 4): the frictionless optimum left 51
+/// of its 52 cards each 0.3 % out of balance (imbalance ≈ 0.003 against the
+/// 1e-3 tolerance). Its cards lean 2.7° and carry up to 37 card weights; the
+/// LP's normal forces have horizontal parts the fixed 2D poses took, and
+/// once friction at the contacts must take them instead, their moments about
+/// the tilted cards move where the normal forces have to act, past the
+/// contact edges the LP had put them on. The vertical-force polish
+/// (`believable.rs`) ends on forces with no horizontal part.
+#[test]
+fn fan_of_52_cards_seed_4_is_held_by_friction_everywhere() {
+    let items = Family::Fan.generate(52, 4);
+    let v = verdict(&items, Mode::Believable);
+    assert!(v.penetration <= 1e-6 && v.floating == 0, "penetration {} floating {}", v.penetration, v.floating);
+    assert_eq!(v.unbalanced, 0, "out of equilibrium");
 }
