@@ -41,27 +41,35 @@
 //! contacts, so no margin is left: a 52-card fan came out with 51 cards
 //! each 0.3 % out of balance (`imbalance` ≈ 0.003 > 1e-3), a 200-card fan
 //! with 170 of 200 (seed 1). So once the frictionless SLP has converged,
-//! the rows of thin items ([`THIN_ITEM_RATIO`]: cards) are linearised
-//! again as the vertical displacement of the material point at each
-//! contact (central differences of the material point, not of the face's
-//! height at a fixed table point): each multiplier is then a *vertical*
-//! force, whose horizontal part is zero, so nothing is left for the 2D
-//! poses to take and the LP's balance of vertical forces and torques is
-//! the whole 3D balance (friction holds any vertical force on a face
-//! tilted less than atan μ). This linearisation of the gaps is exact only
-//! to first order in the slopes (it ignores the contact's horizontal slip),
-//! so it is not used from the flat start: from there, tall piles zig-zag
-//! (a 200-card fan did not converge in 24 rounds), and the energy no
-//! longer decreases monotonically (a vertical-force equilibrium is not the
-//! frictionless minimum), so polish rounds are accepted whenever their LP
-//! is solved and end when the step is below [`CONVERGED_STEP`]; if that
-//! does not happen within [`POLISH_ROUNDS`], the frictionless optimum is
-//! returned. Measured with the exact-cone check (believable, seeds 0–41 at
-//! 52 and 0–9 at 100, 0–5 at 200): fans 61 → 0 of 2 184 items out at 52,
-//! 19 → 0 of 1 000 at 100, 564 → 16 of 1 200 at 200 (all 16 reported past
-//! friction); deals 4 → 2 at 100, 6 → 0 at 200; the thick family unchanged
-//! (its thick items are not thin, and most of its piles end at the round
-//! bound before any polish).
+//! the rows between thin items ([`THIN_ITEM_RATIO`]: cards) are
+//! linearised again as the vertical displacement of the material point at
+//! each contact (central differences of the material point, not of the
+//! face's height at a fixed table point): each multiplier is then a
+//! *vertical* force, whose horizontal part is zero, so nothing is left for
+//! the 2D poses to take and the LP's balance of vertical forces and torques
+//! is the whole 3D balance (friction holds any vertical force on a face
+//! tilted less than atan μ). Rows between a thin and a thick item keep the
+//! normal force (one whose two ends disagreed would push one item
+//! horizontally and not the other). This linearisation of the gaps is
+//! exact only to first order in the slopes (it ignores the contact's
+//! horizontal slip), so it is not used from the flat start: from there,
+//! tall piles zig-zag (a 200-card fan did not converge in 24 rounds). And
+//! a vertical-force equilibrium is not the frictionless minimum, so the
+//! energy need not fall: polish rounds are accepted whenever their LP is
+//! solved, start from trust regions of at most [`POLISH_TRUST_REGION`],
+//! halve an item's region when its step runs into it (no merit can reject
+//! a two-cycle), and end when the step is below [`CONVERGED_STEP`]; if
+//! that does not happen within [`POLISH_ROUNDS`], the frictionless optimum
+//! is returned. Measured with the exact-cone check (believable layouts):
+//! fans of 52, seeds 0–41, 61 → 0 of 2 184 items out of equilibrium; fans
+//! of 100, seeds 0–9, 19 → 0 of 1 000; fans of 200, six of the report's
+//! seeds, 549 → 102 of 1 200 (26 of them reported past friction); deals of
+//! 100 (seeds 0–9) 4 → 4, of 200 (seeds 0–5) 6 → 4; mixed piles of 52
+//! (seeds 0–41) 25 → 25, of 100 (seeds 0–9) 14 → 11; the thick family
+//! unchanged (its thick items are not thin, and most of its piles end at
+//! the round bound before any polish). Doubling the regions instead (as
+//! the plane phase does) left 0 of the 200-card deals' items out but 278
+//! of the fans'; no rule measured was best on both.
 //!
 //! A final exact pass ([`crate::check`]'s separating-axis test) lifts each
 //! item, in placement order, along its normal by whatever penetration the
@@ -202,8 +210,8 @@ struct Face {
 
 impl Face {
     /// Height at `v` and its gradient in θ.
-    fn linear(&self, item: &Item, th: Theta, v: Vec2) -> (f64, [f64; 3]) {
-        if self.bottom && !self.vertical {
+    fn linear(&self, item: &Item, th: Theta, v: Vec2, vertical: bool) -> (f64, [f64; 3]) {
+        if self.bottom && !vertical {
             let (dx, dz) = (v.x - item.pose.x, v.z - item.pose.z);
             return (th[0] * dx + th[1] * dz + th[2], [dx, dz, 1.0]);
         }
@@ -213,7 +221,7 @@ impl Face {
         } else {
             self.planes[0].height_at(v)
         };
-        if self.vertical {
+        if vertical {
             // The material point at the contact, and how far up it moves.
             let local = self.poses[0].inverse_transform_point(Vec3::new(v.x, h0, v.z));
             let y = |k: usize| self.poses[k].transform_point(local).y;
@@ -508,8 +516,12 @@ fn build_rows(
                                 continue;
                             }
                             pair_points.push((fi.id, gj.id, v));
-                            let (hf, gf) = fi.linear(&items[i], th[i], v);
-                            let (hg, gg) = gj.linear(item, th[j], v);
+                            // Vertical forces only between two thin items: a
+                            // row whose two ends disagree would push one
+                            // item horizontally and not the other.
+                            let vertical = fi.vertical && gj.vertical;
+                            let (hf, gf) = fi.linear(&items[i], th[i], v, vertical);
+                            let (hg, gg) = gj.linear(item, th[j], v, vertical);
                             rows.push(PileRow { up: j, down: Some(i), g_up: gg, g_down: gf.map(|x| -x), rhs: hf - hg });
                             kinds.push(RowKind::Pair { below: i, point: v, faces: (fi.id, gj.id) });
                         }
@@ -727,7 +739,14 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             for j in 0..n {
                 let d = round.delta[j];
                 // Grow a trust region its step ran into.
-                if round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
+                if vertical {
+                    // The polish has no merit to tell a good step from a
+                    // bad one (module doc): a step that runs into its trust
+                    // region halves it, so a two-cycle damps out.
+                    if round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
+                        trust[j] *= 0.5;
+                    }
+                } else if round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
                     trust[j] = (trust[j] * 2.0).min(MAX_TRUST_REGION);
                 }
             }
@@ -746,6 +765,9 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             // item is thin.
             if !vertical && (done || stalled >= STALLED_ROUNDS) && any_thin {
                 vertical = true;
+                for t in &mut trust {
+                    *t = t.min(POLISH_TRUST_REGION);
+                }
                 plane_best = Some(best.clone());
                 stalled = 0;
                 continue;
@@ -808,10 +830,20 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
 }
 
 /// Rounds the vertical-force polish may take after the frictionless SLP
-/// has converged (beyond [`Config::max_iterations`](crate::Config)).
-/// Measured on 52-card piles, seeds 0–41: rounds per layout, median (worst),
-/// fans 5 (16) → 6 (32), deals 3 (4) → 4 (7).
-pub const POLISH_ROUNDS: u32 = 8;
+/// has converged (beyond [`Config::max_iterations`](crate::Config)). Its
+/// steps shrink linearly, not quadratically (the rows' points move with the
+/// poses, which neither linearisation follows): a 200-card fan's fell by
+/// ×0.6 a round, so 8 rounds left 5 of 6 such fans unpolished.
+pub const POLISH_ROUNDS: u32 = 16;
+
+/// The polish starts with every slope's trust region at most this (rad):
+/// a vertical-force equilibrium is a small correction of the frictionless
+/// one (a 52-card fan's first polish step: 0.0024), and from the plane
+/// phase's wider regions (up to [`MAX_TRUST_REGION`]) 200-card fans ran
+/// into two-cycles of 0.08 rad. Measured (fans of 200, 6 of the report's
+/// seeds, items out of equilibrium): no cap 278, 0.01 → 108, 0.03 → 102;
+/// 0.01 left 13 of 1 000 out in fans of 100 (seeds 0–9) where 0.03 left 0.
+pub const POLISH_TRUST_REGION: f64 = 0.03;
 
 /// The merit of a state: potential energy (Σ mass × height of the centre of
 /// mass) plus [`PENETRATION_PENALTY`] × Σ mass × exact penetration (into
