@@ -105,6 +105,8 @@ struct Row {
     max_drop: f64,
     floating: usize,
     not_eq: usize,
+    /// Of `not_eq`, those the layout did not report past the friction angle.
+    not_eq_unreported: usize,
     tilts: Vec<f64>,
     times: Vec<f64>,
 }
@@ -134,9 +136,9 @@ pub fn run_report(plan: &ReportPlan) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
+        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | of them not reported past friction | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut total_piles = 0usize;
     for &family in &plan.families {
         for &count in &plan.counts {
@@ -158,6 +160,8 @@ pub fn run_report(plan: &ReportPlan) -> String {
                     row.max_drop = row.max_drop.max(m.measures.max_drop);
                     row.floating += m.measures.floating;
                     row.not_eq += m.equilibrium.not_in_equilibrium.len();
+                    row.not_eq_unreported +=
+                        m.equilibrium.not_in_equilibrium.iter().filter(|i| !out.past_friction.contains(i)).count();
                     row.tilts.extend(m.measures.items.iter().map(|i| i.tilt.to_degrees()));
                 }
                 total_piles += row.piles;
@@ -165,7 +169,7 @@ pub fn run_report(plan: &ReportPlan) -> String {
                 row.times.sort_by(f64::total_cmp);
                 let _ = writeln!(
                     s,
-                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {:.2} | {:.2} | {:.2} | {:.0} |",
+                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {:.2} | {:.2} | {:.2} | {:.0} |",
                     row.piles,
                     fmt_um(row.max_pen),
                     fmt_um(row.max_below),
@@ -174,6 +178,7 @@ pub fn run_report(plan: &ReportPlan) -> String {
                     row.items,
                     row.not_eq,
                     row.items,
+                    row.not_eq_unreported,
                     percentile(&row.tilts, 0.5),
                     percentile(&row.tilts, 0.95),
                     row.tilts.last().copied().unwrap_or(0.0),
