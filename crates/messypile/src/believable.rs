@@ -690,7 +690,6 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let total_mass: f64 = items.iter().map(|it| it.mass).sum();
     let mut stalled = 0u32;
     let mut vertical = false;
-    let any_thin = items.iter().any(is_thin);
     let mut plane_best: Option<Snapshot> = None;
     for iter in 0..config.max_iterations.max(1) + POLISH_ROUNDS {
         if iter == config.max_iterations.max(1) && !vertical {
@@ -762,8 +761,12 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             // its 24 rounds changing the merit by < 1e-5 each).
             stalled = if iter > 0 && round.optimal && gain < STALLED_GAIN_M * total_mass { stalled + 1 } else { 0 };
             // The frictionless optimum: polish it (module doc), unless no
-            // item is thin.
-            if !vertical && (done || stalled >= STALLED_ROUNDS) && any_thin {
+            // thin item is tilted (flat, the two linearisations agree to
+            // within slope × size: an aligned 52-card stack took 40 % longer
+            // for a polish round that changed nothing).
+            let tilted_thin =
+                || items.iter().zip(&th).any(|(it, t)| is_thin(it) && t[0].abs().max(t[1].abs()) > POLISH_MIN_SLOPE);
+            if !vertical && (done || stalled >= STALLED_ROUNDS) && tilted_thin() {
                 vertical = true;
                 for t in &mut trust {
                     *t = t.min(POLISH_TRUST_REGION);
@@ -835,6 +838,11 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
 /// poses, which neither linearisation follows): a 200-card fan's fell by
 /// ×0.6 a round, so 8 rounds left 5 of 6 such fans unpolished.
 pub const POLISH_ROUNDS: u32 = 16;
+
+/// A pile whose thin items all have slopes below this (dimensionless) is
+/// not polished: the gradients of the two linearisations differ by slope ×
+/// size, here < 1e-10 m per unit of step.
+pub const POLISH_MIN_SLOPE: f64 = 1e-9;
 
 /// The polish starts with every slope's trust region at most this (rad):
 /// a vertical-force equilibrium is a small correction of the frictionless
