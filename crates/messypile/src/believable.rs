@@ -766,7 +766,18 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             // for a polish round that changed nothing).
             let tilted_thin =
                 || items.iter().zip(&th).any(|(it, t)| is_thin(it) && t[0].abs().max(t[1].abs()) > POLISH_MIN_SLOPE);
-            if !vertical && (done || stalled >= STALLED_ROUNDS) && tilted_thin() {
+            // Nor a pile some item of which a bound holds up: such polishes
+            // ran all their rounds to be reverted (skipping them left every
+            // equilibrium count measured the same: thick 52 seeds 0–11,
+            // mixed 52 seeds 0–41, fans, deals and mixed of 100 seeds 0–9,
+            // fans of 200; worst rounds per layout thick 33 → 24, mixed
+            // 52 35 → 27, deal 100 28 → 18).
+            let held = || {
+                forces.iter().any(|&(id, l)| {
+                    matches!(kinds[id], RowKind::Bound(_)) && l > UNSETTLED_FORCE * items[rows[id].up].mass
+                })
+            };
+            if !vertical && (done || stalled >= STALLED_ROUNDS) && tilted_thin() && !held() {
                 vertical = true;
                 for t in &mut trust {
                     *t = t.min(POLISH_TRUST_REGION);
