@@ -71,7 +71,9 @@ pub struct Config {
     pub friction: f64,
     /// Bound on the rounds of sequential linear programming of mode
     /// `believable` (default [`DEFAULT_MAX_ITERATIONS`]); the layout says
-    /// whether it converged within it.
+    /// whether it converged within it. The vertical-force polish after
+    /// convergence takes at most
+    /// [`POLISH_ROUNDS`](crate::believable::POLISH_ROUNDS) more.
     pub max_iterations: u32,
     /// Mode `seed`: clip and weigh only the items a broad phase
     /// ([`crate::spatial`]) finds overlapping (default true). A pure
