@@ -63,7 +63,7 @@
 //! is returned. Measured with the exact-cone check (believable layouts):
 //! fans of 52, seeds 0–41, 61 → 0 of 2 184 items out of equilibrium; fans
 //! of 100, seeds 0–9, 19 → 0 of 1 000; fans of 200, six of the report's
-//! seeds, 549 → 102 of 1 200 (26 of them reported past friction); deals of
+//! seeds, 591 → 102 of 1 200 (26 of them reported past friction); deals of
 //! 100 (seeds 0–9) 4 → 4, of 200 (seeds 0–5) 6 → 4; mixed piles of 52
 //! (seeds 0–41) 25 → 25, of 100 (seeds 0–9) 14 → 11; the thick family
 //! unchanged (its thick items are not thin, and most of its piles end at
