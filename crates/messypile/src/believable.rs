@@ -143,9 +143,9 @@ pub struct ContactForce {
     pub point: Vec3,
     /// The vertical component of the contact's force, in units of weight
     /// (the item's `mass` times g): the LP multiplier of the vertical gap at
-    /// `point`. The force acts along the normal of the face below; its
-    /// horizontal part is held by the item's fixed 2D pose (see the module
-    /// doc).
+    /// `point`. Between two cards of a polished pile (module doc) the force
+    /// is vertical; otherwise it acts along the normal of the face below
+    /// and its horizontal part is held by the item's fixed 2D pose.
     pub force: f64,
 }
 
