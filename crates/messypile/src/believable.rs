@@ -677,6 +677,11 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let mut trust = vec![INITIAL_TRUST_REGION; n];
     let mut rows = Vec::new();
     let mut kinds = Vec::new();
+    // The rows at the candidate poses (built to judge it; the next round's
+    // rows when it is accepted) and which rows the next round starts from.
+    let mut cand_rows: Vec<PileRow> = Vec::new();
+    let mut cand_kinds: Vec<RowKind> = Vec::new();
+    let mut next = NextRows::Build;
     let mut report = BelievableReport::default();
     let mut forces = Vec::new();
     // The flat start's merit (finite, every overlap penalised) is only
@@ -695,7 +700,19 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         if iter == config.max_iterations.max(1) && !vertical {
             break;
         }
-        build_rows(items, &th, &trust, vertical, &mut rows, &mut kinds);
+        // Rows depend on the trust regions only through the bounds' right-hand
+        // sides, so a round after a rejection (same poses) or after an
+        // accepted candidate (whose rows were built to judge it) patches
+        // those instead of building again.
+        match next {
+            NextRows::Build => build_rows(items, &th, &trust, vertical, &mut rows, &mut kinds),
+            NextRows::Candidate => {
+                core::mem::swap(&mut rows, &mut cand_rows);
+                core::mem::swap(&mut kinds, &mut cand_kinds);
+                set_bounds(&mut rows, &kinds, &trust);
+            }
+            NextRows::Current => set_bounds(&mut rows, &kinds, &trust),
+        }
         // Warm start from the previous round's active rows, where they can
         // all be found again (the optimum moves little between rounds).
         let start = row_starts(n, &rows);
@@ -729,7 +746,19 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         // A round the LP could not finish (pivot budget, a singular
         // refactorisation) still ends at a feasible point of its rows: it is
         // judged by the same merit, but never widens a trust region.
-        let cand_merit = merit(items, &cand);
+        // The merit also weighs the overlaps that are new at the candidate
+        // (pairs without rows here, which the LP could not see): a later item
+        // that ends up under an earlier one does not intersect it, so exact
+        // penetration alone let such steps through (module doc).
+        // (Not for a last step, below [`CONVERGED_STEP`]: nothing can newly
+        // overlap within it, and no round follows.)
+        let last = iter > 0 && round.optimal && biggest < CONVERGED_STEP;
+        let cand_merit = if last {
+            merit(items, &cand)
+        } else {
+            build_rows(items, &cand, &trust, vertical, &mut cand_rows, &mut cand_kinds);
+            merit(items, &cand) + new_overlap_penalty(items, &rows, &cand_rows, &cand_kinds)
+        };
         let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).fold(0.0, f64::max);
         // A polish round has no merit to lower (module doc).
         let accept = ((iter == 0 || vertical) && round.optimal)
@@ -751,6 +780,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             }
             let gain = current_merit.map_or(f64::INFINITY, |m| m - cand_merit);
             th = cand;
+            next = if last { NextRows::Build } else { NextRows::Candidate };
             current_merit = Some(cand_merit);
             best = (cand_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
             // The report describes the state returned: was its LP solved?
@@ -784,6 +814,8 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
                 }
                 plane_best = Some(best.clone());
                 stalled = 0;
+                // The polish's rows have other gradients.
+                next = NextRows::Build;
                 continue;
             }
             if done || (!vertical && stalled >= STALLED_ROUNDS) {
@@ -791,6 +823,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
                 break;
             }
         } else {
+            next = NextRows::Current;
             for t in &mut trust {
                 *t *= 0.25;
             }
@@ -878,6 +911,53 @@ fn merit(items: &[Item], th: &[Theta]) -> f64 {
             it.mass * (p.transform_point(it.bbox.center()).y + PENETRATION_PENALTY * (im.penetration + im.below_table))
         })
         .sum()
+}
+
+/// Where a round's rows come from.
+#[derive(Clone, Copy)]
+enum NextRows {
+    /// Built at the round's poses.
+    Build,
+    /// The accepted candidate's rows.
+    Candidate,
+    /// The previous round's (its candidate was rejected: same poses).
+    Current,
+}
+
+/// Sets the slope bounds' right-hand sides to the trust regions (the
+/// height bounds do not depend on them).
+fn set_bounds(rows: &mut [PileRow], kinds: &[RowKind], trust: &[f64]) {
+    for (r, k) in rows.iter_mut().zip(kinds) {
+        if let RowKind::Bound(slot) = k {
+            if *slot < 4 {
+                r.rhs = -trust[r.up];
+            }
+        }
+    }
+}
+
+/// [`PENETRATION_PENALTY`] × Σ mass × how far each item's lower faces lie
+/// below an earlier item's upper faces at the candidate, over the pairs of
+/// `cand` that have no rows in `old` — overlaps new at the candidate, which
+/// the LP could not see. Mixed 52 seed 11: a 3 mm token tilted 19° beside
+/// a tarot card, with no rows between them, was flattened by the step until
+/// its shadow met the card's — with its bottom 7.2 mm under the card's top
+/// there. The two do not intersect, so the exact penetration did not
+/// penalise it, and every later candidate that lifted the token out raised
+/// the energy and was rejected: 17 items ended out of equilibrium.
+fn new_overlap_penalty(items: &[Item], old: &[PileRow], cand: &[PileRow], cand_kinds: &[RowKind]) -> f64 {
+    let mut known: Vec<(usize, usize)> = old.iter().filter_map(|r| r.down.map(|d| (r.up, d))).collect();
+    known.sort_unstable();
+    known.dedup();
+    let mut worst = vec![0.0f64; items.len()];
+    for (r, k) in cand.iter().zip(cand_kinds) {
+        if let RowKind::Pair { below, .. } = k {
+            if r.rhs > worst[r.up] && known.binary_search(&(r.up, *below)).is_err() {
+                worst[r.up] = r.rhs;
+            }
+        }
+    }
+    items.iter().zip(&worst).map(|(it, &w)| it.mass * PENETRATION_PENALTY * w).sum()
 }
 
 /// A trust-region bound whose multiplier exceeds this fraction of the
