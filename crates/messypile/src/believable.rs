@@ -71,6 +71,19 @@
 //! the plane phase does) left 0 of the 200-card deals' items out but 278
 //! of the fans'; no rule measured was best on both.
 //!
+//! The SLP's merit (potential energy plus a penalty on exact penetration)
+//! also weighs overlaps that are new at a candidate: pairs the LP had no
+//! rows for, whose later item the step put under the earlier one (they do
+//! not intersect, so the exact penetration does not see it; see
+//! `new_overlap_penalty`); a candidate rejected for such overlaps alone
+//! shrinks only the trust regions of the items in them. Measured, items out
+//! of equilibrium: mixed 52, seeds 0–41, 25 → 15 of 2 184; thick 52, seeds
+//! 0–29, 665 → 591 of 1 560; thick 100, seeds 0–5, 465 → 323 of 600; fans
+//! and deals of 52 and 100 unchanged; but deals of 200 (the report's 34
+//! seeds) 17 → 45 of 6 800 (112 when such a rejection shrank every trust
+//! region, as any other does: one pile whose first steps made a new
+//! overlap went 0 → 96 items out, crawling on with all its regions small).
+//!
 //! A final exact pass ([`crate::check`]'s separating-axis test) lifts each
 //! item, in placement order, along its normal by whatever penetration the
 //! linearisation left, so no output ever intersects.
@@ -682,6 +695,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     let mut cand_rows: Vec<PileRow> = Vec::new();
     let mut cand_kinds: Vec<RowKind> = Vec::new();
     let mut next = NextRows::Build;
+    let mut involved: Vec<usize> = Vec::new();
     let mut report = BelievableReport::default();
     let mut forces = Vec::new();
     // The flat start's merit (finite, every overlap penalised) is only
@@ -726,7 +740,8 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         forces = round.forces;
         // Trust-region SLP with a merit function (Fletcher 1982, in
         // spirit): the candidate is accepted only if it lowers potential
-        // energy plus a penalty on exact penetration; otherwise the trust
+        // energy plus a penalty on exact penetration and on overlaps new at
+        // the candidate (`new_overlap_penalty`); otherwise the trust
         // regions shrink and the round is solved again from the same poses.
         // Round 0 (from the flat start, which is itself infeasible: a tall
         // stack's penalised overlaps weigh less than its real height) is
@@ -753,11 +768,13 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
         // (Not for a last step, below [`CONVERGED_STEP`]: nothing can newly
         // overlap within it, and no round follows.)
         let last = iter > 0 && round.optimal && biggest < CONVERGED_STEP;
+        involved.clear();
+        let cand_base = merit(items, &cand);
         let cand_merit = if last {
-            merit(items, &cand)
+            cand_base
         } else {
             build_rows(items, &cand, &trust, vertical, &mut cand_rows, &mut cand_kinds);
-            merit(items, &cand) + new_overlap_penalty(items, &rows, &cand_rows, &cand_kinds)
+            cand_base + new_overlap_penalty(items, &rows, &cand_rows, &cand_kinds, &mut involved)
         };
         let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).fold(0.0, f64::max);
         // A polish round has no merit to lower (module doc).
@@ -824,8 +841,19 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             }
         } else {
             next = NextRows::Current;
-            for t in &mut trust {
-                *t *= 0.25;
+            // Rejected only for new overlaps: only the items in them shrink
+            // their trust regions (a 200-card deal whose first steps made
+            // one such overlap crawled on with every region shrunk, 96 of
+            // its cards left out of equilibrium).
+            let only_overlaps = current_merit.is_some_and(|m| cand_base <= m + slack);
+            if involved.is_empty() || !only_overlaps {
+                for t in &mut trust {
+                    *t *= 0.25;
+                }
+            } else {
+                for &j in &involved {
+                    trust[j] *= 0.25;
+                }
             }
             if trust.iter().all(|&t| t < MIN_TRUST_REGION) {
                 // Nothing better within a hair of here: a local optimum.
@@ -945,15 +973,24 @@ fn set_bounds(rows: &mut [PileRow], kinds: &[RowKind], trust: &[f64]) {
 /// there. The two do not intersect, so the exact penetration did not
 /// penalise it, and every later candidate that lifted the token out raised
 /// the energy and was rejected: 17 items ended out of equilibrium.
-fn new_overlap_penalty(items: &[Item], old: &[PileRow], cand: &[PileRow], cand_kinds: &[RowKind]) -> f64 {
+fn new_overlap_penalty(
+    items: &[Item],
+    old: &[PileRow],
+    cand: &[PileRow],
+    cand_kinds: &[RowKind],
+    involved: &mut Vec<usize>,
+) -> f64 {
+    involved.clear();
     let mut known: Vec<(usize, usize)> = old.iter().filter_map(|r| r.down.map(|d| (r.up, d))).collect();
     known.sort_unstable();
     known.dedup();
     let mut worst = vec![0.0f64; items.len()];
     for (r, k) in cand.iter().zip(cand_kinds) {
         if let RowKind::Pair { below, .. } = k {
-            if r.rhs > worst[r.up] && known.binary_search(&(r.up, *below)).is_err() {
-                worst[r.up] = r.rhs;
+            if r.rhs > 0.0 && known.binary_search(&(r.up, *below)).is_err() {
+                worst[r.up] = worst[r.up].max(r.rhs);
+                involved.push(r.up);
+                involved.push(*below);
             }
         }
     }
