@@ -215,32 +215,26 @@ struct Face {
     side: bool,
     /// Which face (0..6).
     id: usize,
-    /// The item's poses at θ, a±δ, b±δ (the planes' poses).
-    poses: [Pose3; 5],
-    /// Rows on this face carry vertical forces (the polish, module doc).
-    vertical: bool,
 }
 
 impl Face {
-    /// Height at `v` and its gradient in θ.
-    fn linear(&self, item: &Item, th: Theta, v: Vec2, vertical: bool) -> (f64, [f64; 3]) {
-        if self.bottom && !vertical {
-            let (dx, dz) = (v.x - item.pose.x, v.z - item.pose.z);
-            return (th[0] * dx + th[1] * dz + th[2], [dx, dz, 1.0]);
-        }
-        let h0 = if self.bottom {
-            let (dx, dz) = (v.x - item.pose.x, v.z - item.pose.z);
-            th[0] * dx + th[1] * dz + th[2]
-        } else {
-            self.planes[0].height_at(v)
-        };
+    /// Height at `v` and its gradient in θ: of the face's height at the
+    /// table point `v`, or with `vertical` (the polish, module doc) of the
+    /// height of the item's material point there (`poses`: the item's at
+    /// θ, a±δ, b±δ, [`Faces::poses`]).
+    fn linear(&self, item: &Item, th: Theta, v: Vec2, vertical: bool, poses: &[Pose3; 5]) -> (f64, [f64; 3]) {
+        let (dx, dz) = (v.x - item.pose.x, v.z - item.pose.z);
+        let h0 = if self.bottom { th[0] * dx + th[1] * dz + th[2] } else { self.planes[0].height_at(v) };
         if vertical {
             // The material point at the contact, and how far up it moves.
-            let local = self.poses[0].inverse_transform_point(Vec3::new(v.x, h0, v.z));
-            let y = |k: usize| self.poses[k].transform_point(local).y;
+            let local = poses[0].inverse_transform_point(Vec3::new(v.x, h0, v.z));
+            let y = |k: usize| poses[k].transform_point(local).y;
             let ga = (y(1) - y(2)) / (2.0 * SLOPE_STEP);
             let gb = (y(3) - y(4)) / (2.0 * SLOPE_STEP);
             return (h0, [ga, gb, 1.0]);
+        }
+        if self.bottom {
+            return (h0, [dx, dz, 1.0]);
         }
         let h = |k: usize| self.planes[k].height_at(v);
         let ga = (h(1) - h(2)) / (2.0 * SLOPE_STEP);
@@ -268,6 +262,10 @@ fn face_corners(axis: usize, positive: bool) -> [usize; 4] {
 struct Faces {
     /// The item's tilt, radians.
     tilt: f64,
+    /// The item's poses at θ, a+δ, a−δ, b+δ, b−δ (its faces' planes').
+    poses: [Pose3; 5],
+    /// Its rows carry vertical forces (the polish, module doc).
+    vertical: bool,
     up: Vec<Face>,
     down: Vec<Face>,
     /// Projection of the whole box: the convex hull of its 8 corners.
@@ -320,8 +318,6 @@ fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
                 bottom: axis == 1 && !positive,
                 side: axis != 1,
                 id: 2 * axis + usize::from(positive),
-                poses,
-                vertical,
             };
             if n.y > 0.0 {
                 up.push(face);
@@ -330,7 +326,7 @@ fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
             }
         }
     }
-    Faces { tilt: poses[0].tilt(), up, down, shadow: shadow_of(&world) }
+    Faces { tilt: poses[0].tilt(), poses, vertical, up, down, shadow: shadow_of(&world) }
 }
 
 /// Convex hull of the projected corners, as a polygon.
@@ -532,9 +528,9 @@ fn build_rows(
                             // Vertical forces only between two thin items: a
                             // row whose two ends disagree would push one
                             // item horizontally and not the other.
-                            let vertical = fi.vertical && gj.vertical;
-                            let (hf, gf) = fi.linear(&items[i], th[i], v, vertical);
-                            let (hg, gg) = gj.linear(item, th[j], v, vertical);
+                            let vertical = fs[i].vertical && fs[j].vertical;
+                            let (hf, gf) = fi.linear(&items[i], th[i], v, vertical, &fs[i].poses);
+                            let (hg, gg) = gj.linear(item, th[j], v, vertical, &fs[j].poses);
                             rows.push(PileRow { up: j, down: Some(i), g_up: gg, g_down: gf.map(|x| -x), rhs: hf - hg });
                             kinds.push(RowKind::Pair { below: i, point: v, faces: (fi.id, gj.id) });
                         }
