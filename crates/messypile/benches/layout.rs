@@ -1,11 +1,14 @@
 //! Layout and check benchmarks: `cargo bench -p messypile --bench layout`.
-//! Group `layout/<mode>/<family>/<N>`; `check/<N>`.
+//! Group `layout/<mode>/<family>/<N>`; `drop/<family>/{scratch,from-state}/<N>`
+//! (mode `believable`: the N items laid out from scratch, and the N-th
+//! dropped on the laid-out N − 1, from their state: `layout_pile_from`);
+//! `check/<N>`.
 
 #![allow(missing_docs)] // criterion_group! generates undocumented items.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use messypile::check::measure;
-use messypile::{layout_pile, Config, Family, Mode, Pile, Pose3};
+use messypile::{layout_pile, layout_pile_from, Config, Family, Mode, Pile, Pose3};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -37,6 +40,29 @@ fn layouts(c: &mut Criterion) {
     }
 }
 
+/// The interactive case: one more item dropped on a laid-out pile, laid out
+/// from the previous layout's state (`layout_pile_from`), against the
+/// `layout/believable` group's layout of the whole pile from scratch.
+fn drops(c: &mut Criterion) {
+    let config = Config::with_mode(Mode::Believable);
+    let mut group = c.benchmark_group("drop");
+    group.sample_size(10).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
+    for family in Family::ALL {
+        for n in [52usize, 200] {
+            let items = family.generate(n, 1);
+            let (Ok(before), Ok(pile)) = (Pile::new(items[..n - 1].to_vec()), Pile::new(items)) else { continue };
+            let previous = layout_pile(&before, &config);
+            group.bench_with_input(BenchmarkId::new(format!("{}/scratch", family.name()), n), &pile, |b, pile| {
+                b.iter(|| black_box(layout_pile(black_box(pile), &config)));
+            });
+            group.bench_with_input(BenchmarkId::new(format!("{}/from-state", family.name()), n), &pile, |b, pile| {
+                b.iter(|| black_box(layout_pile_from(Some(&previous), black_box(pile), &config)));
+            });
+        }
+    }
+    group.finish();
+}
+
 fn checks(c: &mut Criterion) {
     let mut group = c.benchmark_group("check");
     group.sample_size(10).measurement_time(Duration::from_secs(2));
@@ -50,5 +76,5 @@ fn checks(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, layouts, checks);
+criterion_group!(benches, layouts, drops, checks);
 criterion_main!(benches);

@@ -91,6 +91,17 @@
 //! Rows are pruned: a pair whose whole overlap lies under a third item
 //! placed between them is implied by that item's own rows. Connected
 //! components of the overlap graph are solved as separate LPs.
+//!
+//! **A pile that grew** ([`layout_believable_from`], [`PileState`]): a
+//! layout leaves each item's θ and the rows that held it up; the next
+//! layout of the same pile starts its first items there (the longest
+//! prefix the two piles share) and its round 0 from those rows, with the
+//! new items placed on top as the cold start places them
+//! ([`crate::pile_lp::solve_pile_from`] takes such a partial start). The
+//! LP then only has to carry the new load: a 200-card deal's first round
+//! needs a few dozen exchanges where the cold start needs thousands
+//! (BENCHMARKS.md has the times). From a state that shares no item the
+//! layout is the one from scratch, bit for bit.
 
 use crate::check::{separation, Obb};
 use crate::geom::{Plane, Pose3, Vec2, Vec3};
@@ -188,6 +199,44 @@ pub struct BelievableReport {
     /// to rest, so they are not in static equilibrium even in its model
     /// (0 when every item is held by contacts alone).
     pub unsettled: u32,
+    /// Items whose poses and supports were taken from a previous layout of
+    /// the same pile ([`layout_believable_from`]; 0 from scratch).
+    pub reused: usize,
+}
+
+/// What a believable layout leaves for the next layout of the same pile:
+/// each item's bottom plane θ and the LP rows that hold it up (by what they
+/// stand for: the table corner, or the item below, faces and point).
+///
+/// [`layout_believable_from`] starts from it for the items the two piles
+/// share (the longest common prefix: same id, 2D pose, box and mass) and
+/// places the rest as the cold start does, each on what lies below it. A
+/// card dropped on a laid-out pile then costs a few warm rounds instead of
+/// a layout from scratch, and the cards already down move only as much as
+/// the new load moves them (measured in BENCHMARKS.md). The result is
+/// deterministic given the state, but it is not bit-identical to a layout
+/// of the whole pile from scratch: the SLP takes another path to a rest
+/// pose of the same model (both are checked by the same measures).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PileState {
+    items: Vec<Item>,
+    th: Vec<Theta>,
+    /// The returned round's active rows: what each stands for and its item.
+    active: Vec<(RowKind, usize)>,
+}
+
+impl PileState {
+    /// The items it was computed for, in placement order.
+    #[must_use]
+    pub fn items(&self) -> &[Item] {
+        &self.items
+    }
+
+    /// How many of `items` it can start (its longest common prefix with them).
+    #[must_use]
+    pub fn shared_prefix(&self, items: &[Item]) -> usize {
+        self.items.iter().zip(items).take_while(|(a, b)| a == b).count()
+    }
 }
 
 /// The parameters θ = (a, b, e) of one item.
@@ -360,7 +409,7 @@ fn bottom_corners_linear(item: &Item, th: Theta) -> [(usize, f64, [f64; 3]); 4] 
 }
 
 /// What a row stands for, to turn its multiplier into a contact force.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 enum RowKind {
     /// The bottom corner (index into `Box3::corners`).
     Table(usize),
@@ -653,7 +702,10 @@ fn solve_round(items: &[Item], th: &[Theta], rows: &[PileRow], warm: Option<&[us
                 lid[id] = k;
             }
             let mine: Vec<usize> = w.iter().filter(|&&id| comp[rows[id].up] == root).map(|&id| lid[id]).collect();
-            (mine.len() == 3 * m.len()).then_some(mine)
+            // All of its items' rows, or (a pile that grew, see
+            // `PileState`) those of its first items: the LP places the
+            // others on top.
+            (!mine.is_empty() && mine.len() <= 3 * m.len()).then_some(mine)
         });
         // Work linear in the size of this LP (rows and variables), so no
         // input makes a round super-quadratic (see `Config::lp_work_per_row`).
@@ -681,8 +733,34 @@ type Snapshot = (f64, Vec<Theta>, Vec<(usize, f64)>, Vec<PileRow>, Vec<RowKind>)
 /// forces, and the diagnostics.
 #[must_use]
 pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport) {
+    let (poses, forces, report, _) = layout_believable_from(items, config, None);
+    (poses, forces, report)
+}
+
+/// [`layout_believable`] starting from a previous layout's state, for the
+/// items the two share ([`PileState`]); also returns this layout's state.
+/// Without a state, or with one that shares no item, it is exactly
+/// [`layout_believable`] (same bits).
+#[must_use]
+pub fn layout_believable_from(
+    items: &[Item],
+    config: &Config,
+    start: Option<&PileState>,
+) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
     let n = items.len();
     let mut th: Vec<Theta> = vec![[0.0; 3]; n];
+    // The shared items start where they were, on the rows that held them;
+    // the others flat on the table, as from scratch.
+    let reused = start.map_or(0, |s| s.shared_prefix(items));
+    let mut prev_active: Vec<RowKind> = Vec::new();
+    let mut prev_up: Vec<usize> = Vec::new();
+    if let Some(s) = start.filter(|_| reused > 0) {
+        th[..reused].copy_from_slice(&s.th[..reused]);
+        for &(kind, up) in s.active.iter().filter(|&&(_, up)| up < reused) {
+            prev_active.push(kind);
+            prev_up.push(up);
+        }
+    }
     let mut trust = vec![INITIAL_TRUST_REGION; n];
     let mut rows = Vec::new();
     let mut kinds = Vec::new();
@@ -700,8 +778,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     // starts coinciding with every other (2 000 cards: 2 million pairs).
     let mut current_merit: Option<f64> = None;
     let mut best: Snapshot = (f64::INFINITY, Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let mut prev_active: Vec<RowKind> = Vec::new();
-    let mut prev_up: Vec<usize> = Vec::new();
+    report.reused = reused;
     let total_mass: f64 = items.iter().map(|it| it.mass).sum();
     let mut stalled = 0u32;
     let mut vertical = false;
@@ -773,7 +850,12 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             cand_base + new_overlap_penalty(items, &rows, &cand_rows, &cand_kinds, &mut involved)
         };
         let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).fold(0.0, f64::max);
-        // A polish round has no merit to lower (module doc).
+        // A polish round has no merit to lower (module doc). Round 0 is
+        // accepted when solved from a previous layout's state too: its new
+        // items start flat on the table, under the pile, and the merit
+        // would weigh their lift against a penetration penalty (a 200-card
+        // fan rejected the lift of its last card eight times over, and the
+        // exact pass lifted it 82 mm instead).
         let accept = ((iter == 0 || vertical) && round.optimal)
             || cand_merit <= *current_merit.get_or_insert_with(|| merit(items, &th)) + slack;
         if accept {
@@ -868,6 +950,11 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
     if best.0.is_finite() {
         (_, th, forces, rows, kinds) = best;
     }
+    let state = PileState {
+        items: items.to_vec(),
+        th: th.clone(),
+        active: forces.iter().filter(|&&(id, _)| id < rows.len()).map(|&(id, _)| (kinds[id], rows[id].up)).collect(),
+    };
     let mut poses: Vec<Pose3> = items.iter().zip(&th).map(|(it, &t)| pose_of(it, t)).collect();
     report.max_lift = lift_clear(items, &mut poses);
     report.max_settle = settle_down(items, &mut poses);
@@ -897,7 +984,7 @@ pub fn layout_believable(items: &[Item], config: &Config) -> (Vec<Pose3>, Vec<Ve
             }
         }
     }
-    (poses, per, report)
+    (poses, per, report, state)
 }
 
 /// Rounds the vertical-force polish may take after the frictionless SLP

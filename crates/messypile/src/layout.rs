@@ -7,7 +7,7 @@
 //! effective centre, and the pose that sits the item's bottom face on that
 //! plane.
 
-use crate::believable::{layout_believable, BelievableReport, ContactForce};
+use crate::believable::{layout_believable_from, BelievableReport, ContactForce, PileState};
 use crate::error::Error;
 use crate::geom::{Plane, Pose2, Pose3, Quat, Vec2, Vec3};
 use crate::item::{Item, Pile};
@@ -149,6 +149,9 @@ pub struct Layout {
     /// Mode `believable`: items tilted past the friction angle `atan μ`,
     /// which a real table would let slide.
     pub past_friction: Vec<usize>,
+    /// Mode `believable`: where a layout of the same pile with more items
+    /// can start from ([`layout_from`]).
+    pub state: Option<PileState>,
 }
 
 impl Layout {
@@ -202,11 +205,22 @@ pub fn top_face(item: &Item, pose: Pose3) -> Option<(ConvexPolygon, Plane)> {
 /// Lays out a validated pile.
 #[must_use]
 pub fn layout_pile(pile: &Pile, config: &Config) -> Layout {
+    layout_pile_from(None, pile, config)
+}
+
+/// Lays out a validated pile, in mode `believable` starting from a previous
+/// layout's state ([`PileState`]) for the items the two share: the longest
+/// common prefix of their items (same id, 2D pose, box and mass). Mode
+/// `seed`, a previous layout of mode `seed`, or one sharing no item: the
+/// same as [`layout_pile`], bit for bit.
+#[must_use]
+pub fn layout_pile_from(previous: Option<&Layout>, pile: &Pile, config: &Config) -> Layout {
     match config.mode {
         Mode::Seed => layout_seed(pile.items(), config),
         Mode::Believable => {
             let items = pile.items();
-            let (poses, contacts, report) = layout_believable(items, config);
+            let start = previous.and_then(|p| p.state.as_ref());
+            let (poses, contacts, report, state) = layout_believable_from(items, config, start);
             let friction_angle = libm::atan(config.friction.max(0.0));
             let past_friction =
                 poses.iter().enumerate().filter(|(_, p)| p.tilt() > friction_angle).map(|(i, _)| i).collect();
@@ -221,7 +235,7 @@ pub fn layout_pile(pile: &Pile, config: &Config) -> Layout {
                     contacts,
                 })
                 .collect();
-            Layout { mode: Mode::Believable, items, report: Some(report), past_friction }
+            Layout { mode: Mode::Believable, items, report: Some(report), past_friction, state: Some(state) }
         }
     }
 }
@@ -233,6 +247,28 @@ pub fn layout_pile(pile: &Pile, config: &Config) -> Layout {
 pub fn layout(items: Vec<Item>, config: &Config) -> Result<Layout, Error> {
     let pile = Pile::new(items)?;
     Ok(layout_pile(&pile, config))
+}
+
+/// Validates `items` and lays them out starting from `previous` (see
+/// [`layout_pile_from`]): for a pile that grew, e.g. a card dropped on it,
+/// the items already down start where they rest and on what holds them,
+/// so only the new load is solved for.
+///
+/// ```
+/// use messypile::{layout, layout_from, Config, Family, Mode};
+///
+/// let config = Config::with_mode(Mode::Believable);
+/// let deal = Family::Deal.generate(20, 7);
+/// let before = layout(deal[..19].to_vec(), &config).unwrap();
+/// let after = layout_from(&before, deal, &config).unwrap();
+/// assert_eq!(after.report.unwrap().reused, 19);
+/// ```
+///
+/// # Errors
+/// The validation error, naming the item and field.
+pub fn layout_from(previous: &Layout, items: Vec<Item>, config: &Config) -> Result<Layout, Error> {
+    let pile = Pile::new(items)?;
+    Ok(layout_pile_from(Some(previous), &pile, config))
 }
 
 /// The seed's bounded convex hull for item `index`: its flat footprint and
@@ -356,7 +392,7 @@ fn layout_seed(items: &[Item], config: &Config) -> Layout {
         tops.push(top_face(item, result.pose));
         results.push(result);
     }
-    Layout { mode: Mode::Seed, items: results, report: None, past_friction: Vec::new() }
+    Layout { mode: Mode::Seed, items: results, report: None, past_friction: Vec::new(), state: None }
 }
 
 const TABLE_SEARCH: SupportSearch = SupportSearch { support: Support::Table, steps: 0, passes: 0, converged: true };

@@ -67,10 +67,11 @@ pub mod spatial;
 pub mod support;
 pub mod tolerance;
 
+pub use believable::PileState;
 pub use error::{Axis, Error, ItemRef};
 pub use geom::{Box3, Plane, Pose2, Pose3, Quat, Rot2, Vec2, Vec3};
 pub use item::{poker_card_box, Item, Pile};
-pub use layout::{layout, layout_pile, Config, ItemResult, Layout, Mode};
+pub use layout::{layout, layout_from, layout_pile, layout_pile_from, Config, ItemResult, Layout, Mode};
 pub use mass::SeedMassParams;
 pub use scene::Family;
 pub use support::{Support, SupportSearch};

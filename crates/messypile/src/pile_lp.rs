@@ -652,6 +652,10 @@ pub struct Budget {
 
 /// [`solve_pile`] from a given active set (`3 N` row ids, e.g. the optimum
 /// of a nearby LP): a warm start that usually needs only a few exchanges.
+/// The set may also cover only the first `k` items (`3 k` rows, every one
+/// of an item below `k`: the same pile before items were added on top);
+/// the items from `k` on are then placed as the cold start places them,
+/// on their own rows with everything below fixed.
 /// Rows its point violates by at most [`WARM_START_TOL_M`] (linearisation
 /// error) are relaxed to it; from a point further out the dual simplex
 /// first walks back to feasibility (measured when it came in,
@@ -681,8 +685,8 @@ pub fn solve_pile_from(
     let n = c.len();
     // Exchanges and work spent restoring a warm start's feasibility.
     let mut restored = (0u32, 0u64);
-    let warm = start.filter(|w| w.len() == 3 * n && w.iter().all(|&id| id < rows.len())).and_then(|w| {
-        let (order, lu, x) = active_point(&perturbed, w, n)?;
+    let warm = start.filter(|w| !w.is_empty() && w.iter().all(|&id| id < rows.len())).and_then(|w| {
+        let (order, lu, x) = active_point(c, &perturbed, w, n)?;
         // A point the other rows (nearly) accept is a warm start as it is:
         // the active set of a nearby LP puts it within rounding of
         // feasible. A far-off one means the rows changed (a trust region
@@ -699,7 +703,7 @@ pub fn solve_pile_from(
         }
         let (active, pivots, work) = restore_feasibility(c, &perturbed, order, lu, x, budget)?;
         restored = (pivots, work);
-        let (order, lu, x) = active_point(&perturbed, &active, n)?;
+        let (order, lu, x) = active_point(c, &perturbed, &active, n)?;
         (x.iter().all(|v| v.is_finite()) && worst(&x) <= WARM_START_TOL_M).then_some((order, lu, x))
     });
     let mut dense = None;
@@ -1057,24 +1061,73 @@ fn exchange(
     true
 }
 
-/// The point where the rows `w` (3 per item's worth) hold with equality,
-/// with those rows in the order the start matrix wants and its LU when it
-/// is not block-triangular. `None` when they are singular.
-fn active_point(rows: &[PileRow], w: &[usize], n: usize) -> Option<(Vec<usize>, Option<LuBase>, Vec<f64>)> {
+/// The point where the rows `w` hold with equality, with those rows in the
+/// order the start matrix wants and its LU when it is not block-triangular.
+/// `w` holds three rows per item for the items `0..k` (every row's item
+/// below `k`: a pile's first `k` items, whose rows look only down, at
+/// each other); the items `k..` are then placed as the cold start places
+/// them, each on its own rows with everything below it fixed, and their
+/// rows join the set (a warm start for a pile that grew: the previous
+/// layout's optimum for its items, the new ones on top). `None` when the
+/// rows are singular or a new item's own rows do not pin it.
+fn active_point(
+    c: &[[f64; 3]],
+    rows: &[PileRow],
+    w: &[usize],
+    n: usize,
+) -> Option<(Vec<usize>, Option<LuBase>, Vec<f64>)> {
+    let k = w.len() / 3;
+    if w.len() % 3 != 0 || k > n || w.iter().any(|&id| rows[id].up >= k) {
+        return None;
+    }
     // Block-triangular when every item has three rows of its own (the
     // usual case): O(N). Otherwise a sparse LU.
-    match TriBase::from_active(rows, w, n) {
+    let (mut order, lu, mut x) = match TriBase::from_active(rows, w, k) {
         Some((tri, order)) => {
             let rhs: Vec<f64> = order.iter().map(|&id| rows[id].rhs).collect();
             let x = tri.solve(&rhs);
-            Some((order, None, x))
+            (order, None, x)
         }
         None => {
             let a = w.iter().map(|&id| row_vec(&rows[id])).collect();
-            let lu = LuBase::factor(a, 3 * n)?;
+            let lu = LuBase::factor(a, 3 * k)?;
             let rhs: Vec<f64> = w.iter().map(|&id| rows[id].rhs).collect();
             let x = lu.solve(&rhs);
-            Some((w.to_vec(), Some(lu), x))
+            (w.to_vec(), Some(lu), x)
+        }
+    };
+    if k == n {
+        return Some((order, lu, x));
+    }
+    x.resize(3 * n, 0.0);
+    let mut own: Vec<Vec<usize>> = vec![Vec::new(); n - k];
+    for (id, r) in rows.iter().enumerate() {
+        if r.up >= k && r.up < n {
+            own[r.up - k].push(id);
+        }
+    }
+    let mut buf: Vec<Row3> = Vec::new();
+    for j in k..n {
+        buf.clear();
+        for &id in &own[j - k] {
+            let r = &rows[id];
+            let mut q = r.rhs;
+            if let Some(d) = r.down {
+                q -= dot3(r.g_down, [x[3 * d], x[3 * d + 1], x[3 * d + 2]]);
+            }
+            buf.push((r.g_up, q));
+        }
+        let s = solve_lp3(c[j], &buf).ok()?;
+        x[3 * j..3 * j + 3].copy_from_slice(&s.x);
+        order.extend(s.basis.iter().map(|&b| own[j - k][b]));
+    }
+    match lu {
+        // Positions 3j.. are item j's: still block-triangular.
+        None => Some((order, None, x)),
+        Some(_) => {
+            let a = order.iter().map(|&id| row_vec(&rows[id])).collect();
+            let lu = LuBase::factor(a, 3 * n)?;
+            Some((order, Some(lu), x))
         }
     }
 }
@@ -1180,7 +1233,7 @@ fn restore_feasibility(
         pivots += 1;
         if upd.len() >= REFACTOR_INTERVAL {
             // Afresh, at the exact point of the new active set.
-            let (order, lu, exact) = active_point(rows, &active, n)?;
+            let (order, lu, exact) = active_point(c, rows, &active, n)?;
             (active, base) = start_base(rows, order, lu, n)?;
             x = exact;
             upd = Updates::new();
@@ -1295,11 +1348,11 @@ mod tests {
         assert!(warm.optimal && cold.optimal, "{warm:?} {cold:?}");
         // The walk itself: from the old active set to one whose point every
         // row accepts.
-        let (order, lu, x) = active_point(&narrow, &ids, 3).unwrap();
+        let (order, lu, x) = active_point(&c, &narrow, &ids, 3).unwrap();
         assert!(narrow.iter().any(|r| row_dot(r, &x) < r.rhs - WARM_START_TOL_M));
         let (active, exchanges, _) = restore_feasibility(&c, &narrow, order, lu, x, budget).unwrap();
         assert!(exchanges >= 1);
-        let (_, _, back) = active_point(&narrow, &active, 3).unwrap();
+        let (_, _, back) = active_point(&c, &narrow, &active, 3).unwrap();
         for r in &narrow {
             assert!(row_dot(r, &back) >= r.rhs - 1e-12, "{r:?}");
         }

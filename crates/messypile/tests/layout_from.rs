@@ -1,0 +1,119 @@
+//! `layout_from`: laying a pile out again from a previous layout's state
+//! (a card dropped on a laid-out pile). From a state that shares nothing
+//! it is the layout from scratch, bit for bit; from one that shares the
+//! pile's first items it reuses them, deterministically, and its result
+//! passes the measures every believable layout must pass.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use messypile::check::measure;
+use messypile::equilibrium::{equilibrium, EquilibriumParams};
+use messypile::{layout, layout_from, Config, Family, Item, Layout, Mode, Pose2, Pose3};
+
+fn believable() -> Config {
+    Config::with_mode(Mode::Believable)
+}
+
+fn bits(l: &Layout) -> Vec<u64> {
+    l.poses()
+        .flat_map(|p| {
+            let q = p.rotation.to_array();
+            [p.position.x, p.position.y, p.position.z, q[0], q[1], q[2], q[3]]
+        })
+        .map(f64::to_bits)
+        .collect()
+}
+
+/// Penetration, floating and equilibrium, as `messypile report` counts
+/// them: items out of equilibrium that the layout did not report past
+/// friction.
+fn assert_rests(items: &[Item], l: &Layout) {
+    let poses: Vec<Pose3> = l.poses().collect();
+    let m = measure(items, &poses);
+    assert!(m.max_penetration <= 1e-6, "penetration {}", m.max_penetration);
+    assert_eq!(m.floating, 0, "floating items");
+    let e = equilibrium(items, &poses, EquilibriumParams::default());
+    let unreported: Vec<usize> =
+        e.not_in_equilibrium.iter().copied().filter(|i| !l.past_friction.contains(i)).collect();
+    assert!(unreported.is_empty(), "out of equilibrium: {unreported:?}");
+}
+
+#[test]
+fn a_state_that_shares_no_item_lays_out_from_scratch_bit_for_bit() {
+    let items = Family::Deal.generate(30, 5);
+    let other = layout(Family::Fan.generate(30, 2), &believable()).unwrap();
+    let scratch = layout(items.clone(), &believable()).unwrap();
+    let from = layout_from(&other, items, &believable()).unwrap();
+    assert_eq!(from.report.as_ref().unwrap().reused, 0);
+    assert_eq!(bits(&from), bits(&scratch));
+    assert_eq!(from, scratch);
+}
+
+#[test]
+fn mode_seed_ignores_the_previous_layout() {
+    let items = Family::Deal.generate(20, 1);
+    let before = layout(items[..19].to_vec(), &believable()).unwrap();
+    let seed = Config::with_mode(Mode::Seed);
+    let from = layout_from(&before, items.clone(), &seed).unwrap();
+    assert_eq!(from, layout(items, &seed).unwrap());
+    assert!(from.state.is_none());
+}
+
+#[test]
+fn a_card_dropped_on_a_laid_out_deal_reuses_the_pile_below() {
+    // The web table's case: a 52-card deal, its last card dropped on the
+    // 51 already down. The warm start needs a handful of LP exchanges where
+    // the layout from scratch needs a hundred and more, and the result
+    // rests as well.
+    let items = Family::Deal.generate(52, 3);
+    let before = layout(items[..51].to_vec(), &believable()).unwrap();
+    let scratch = layout(items.clone(), &believable()).unwrap();
+    let after = layout_from(&before, items.clone(), &believable()).unwrap();
+    let (r, s) = (after.report.clone().unwrap(), scratch.report.clone().unwrap());
+    assert_eq!(r.reused, 51);
+    assert!(r.converged && r.optimal, "{r:?}");
+    assert!(r.pivots * 10 < s.pivots, "{} exchanges against {} from scratch", r.pivots, s.pivots);
+    assert_rests(&items, &after);
+    // The cards already down move only as the new load moves them: well
+    // under a millimetre here.
+    let moved = before.poses().zip(after.poses()).map(|(a, b)| (a.position - b.position).length()).fold(0.0, f64::max);
+    assert!(moved < 1e-3, "an old card moved {moved} m");
+}
+
+#[test]
+fn laying_out_from_the_same_state_twice_gives_the_same_bits() {
+    let items = Family::Mixed.generate(40, 11);
+    let before = layout(items[..36].to_vec(), &believable()).unwrap();
+    let a = layout_from(&before, items.clone(), &believable()).unwrap();
+    let b = layout_from(&before, items.clone(), &believable()).unwrap();
+    assert_eq!(a.report.as_ref().unwrap().reused, 36);
+    assert_eq!(bits(&a), bits(&b));
+    assert_rests(&items, &a);
+}
+
+#[test]
+fn a_moved_card_is_reused_only_below_it() {
+    // Card 30 of 52 picked up and put down 5 mm away: cards 0–29 are
+    // reused, 30 and everything after it laid out afresh on them.
+    let items = Family::Deal.generate(52, 8);
+    let before = layout(items.clone(), &believable()).unwrap();
+    let mut moved = items.clone();
+    let p = moved[30].pose;
+    moved[30].pose = Pose2::new(p.x + 0.005, p.z, p.yaw);
+    let after = layout_from(&before, moved.clone(), &believable()).unwrap();
+    assert_eq!(after.report.as_ref().unwrap().reused, 30);
+    assert_rests(&moved, &after);
+}
+
+#[test]
+fn a_state_laid_out_again_on_the_same_items_stays_put() {
+    // Nothing new: the state is its own warm start and the poses move by
+    // no more than the convergence tolerance allows (1e-7 in θ).
+    let items = Family::Fan.generate(52, 4);
+    let before = layout(items.clone(), &believable()).unwrap();
+    let again = layout_from(&before, items.clone(), &believable()).unwrap();
+    assert_eq!(again.report.as_ref().unwrap().reused, 52);
+    let moved = before.poses().zip(again.poses()).map(|(a, b)| (a.position - b.position).length()).fold(0.0, f64::max);
+    assert!(moved < 1e-5, "moved {moved} m");
+    assert_rests(&items, &again);
+}
