@@ -205,11 +205,15 @@ function items(): PileItem[] {
   return pile.map((p) => ({ id: p.key, x: p.x, z: p.z, yaw: p.yaw, min: p.box.min, max: p.box.max }));
 }
 
-/** Lays the whole pile out again and animates every piece to its rest pose. */
+/**
+ * Lays the whole pile out again and animates every piece to its rest pose.
+ * Mode believable starts from the previous layout for the pieces the two
+ * piles share (`reuse`): a dropped card costs its own load, not the pile's.
+ */
 function relayout(): void {
   const list = items();
   const t0 = performance.now();
-  last = mp.layoutPile(list, { mode });
+  last = mp.layoutPile(list, { mode, reuse: true });
   lastMs = performance.now() - t0;
   lastCheck = mp.checkPile(list, last.poses);
   layouts++;
@@ -228,7 +232,8 @@ function updateHud(): void {
   const pen = c ? c.maxPenetration * 1e6 : 0;
   const lines = [
     `mode ${mode}   items ${pile.length}   deck ${deck.length}`,
-    `layout ${lastMs.toFixed(1)} ms` + (last?.report.mode === 'believable' ? `   rounds ${last.report.iterations}` : ''),
+    `layout ${lastMs.toFixed(1)} ms` +
+      (last?.report.mode === 'believable' ? `   rounds ${last.report.iterations}   reused ${last.report.reused}` : ''),
     `max tilt ${c ? deg(c.maxTilt) : '0.00'}°   mean ${c ? deg(c.meanTilt) : '0.00'}°`,
     `penetration ${pen.toFixed(1)} µm   floating ${c ? c.floating : 0}` +
       (last && last.report.pastFriction > 0 ? `   past friction ${last.report.pastFriction}` : '') +

@@ -3,7 +3,7 @@
 // ABI version, so a drift fails loudly).
 
 /** Version of the buffer ABI this package speaks. */
-export const ABI_VERSION = 1;
+export const ABI_VERSION = 2;
 
 /** f64s per input item: x, z, yaw, min.xyz, max.xyz, mass. */
 export const ITEM_STRIDE = 10;
@@ -18,7 +18,7 @@ export const MEASURE_STRIDE = 4;
 /** f64s of the check summary. */
 export const SUMMARY_LEN = 8;
 /** f64s of the layout report. */
-export const REPORT_LEN = 10;
+export const REPORT_LEN = 11;
 /** f64s of the arrangement parameters. */
 export const PARAMS_LEN = 16;
 
@@ -49,6 +49,7 @@ export interface Exports {
   mp_poses_buffer(count: number): number;
   mp_params_ptr(): number;
   mp_layout(count: number, mode: number, friction: number, maxIterations: number): number;
+  mp_layout_from(count: number, mode: number, friction: number, maxIterations: number): number;
   mp_poses_ptr(): number;
   mp_details_ptr(): number;
   mp_contacts_ptr(): number;

@@ -75,6 +75,16 @@ export interface LayoutOptions {
   friction?: number;
   /** Bound on the believable solver's rounds; default 24. */
   maxIterations?: number;
+  /**
+   * Mode believable: start from this module's previous believable layout
+   * for the items the two piles share (the longest common prefix: same id,
+   * pose, size and mass), as when a card is dropped on a laid-out pile.
+   * Much faster (only the new load is solved for), and the items already
+   * down move only as that load moves them; deterministic given the
+   * previous layout, but not bit-identical to a layout from scratch.
+   * Default false. {@link LayoutReport.reused} says how many were reused.
+   */
+  reuse?: boolean;
 }
 
 /** What one item rests on. */
@@ -121,6 +131,8 @@ export interface LayoutReport {
    * rather than by contacts — not yet at rest (0 on card piles).
    */
   unsettled: number;
+  /** Items started from the previous layout ({@link LayoutOptions.reuse}). */
+  reused: number;
 }
 
 /** The result of {@link layoutPile}. */
@@ -424,8 +436,12 @@ export class Messypile {
     if (mode !== 'seed' && mode !== 'believable') {
       throw new MessypileError('invalid_value', `field "mode": ${JSON.stringify(mode)} is not a mode`, null, null, 'mode');
     }
+    if (options.reuse !== undefined && typeof options.reuse !== 'boolean') {
+      throw new MessypileError('invalid_value', `field "reuse": ${JSON.stringify(options.reuse)} is not a boolean`, null, null, 'reuse');
+    }
     const n = this.#store(items);
-    const code = this.#x.mp_layout(n, mode === 'seed' ? 0 : 1, options.friction ?? 0.5, options.maxIterations ?? 24);
+    const solve = options.reuse === true ? this.#x.mp_layout_from : this.#x.mp_layout;
+    const code = solve(n, mode === 'seed' ? 0 : 1, options.friction ?? 0.5, options.maxIterations ?? 24);
     if (code !== 0) throw this.#fail(code);
     const p = this.#f64(this.#x.mp_poses_ptr(), n * POSE_STRIDE);
     const poses: Pose[] = new Array(n);
@@ -477,6 +493,7 @@ export class Messypile {
       maxSettle: r[7]!,
       pastFriction: r[8]!,
       unsettled: r[9]!,
+      reused: r[10]!,
     };
     return { poses, items: details, contacts, report };
   }

@@ -181,6 +181,7 @@ test('bad options and bad poses raise typed errors', () => {
     assert.throws(f, (e) => e instanceof MessypileError && e.kind === kind && e.field === field);
   fail(() => mp.layoutPile(items, { mode: 'physics' }), 'invalid_value', 'mode');
   fail(() => mp.layoutPile(items, { friction: -1 }), 'invalid_value', 'friction');
+  fail(() => mp.layoutPile(items, { reuse: 'yes' }), 'invalid_value', 'reuse');
   fail(() => mp.layoutPile('cards'), 'wrong_type', 'items');
   fail(() => mp.checkPile(items, []), 'invalid_value', 'poses');
   fail(() => mp.checkPile(items, [{ position: [0, NaN, 0], quaternion: [0, 0, 0, 1] }]), 'non_finite', 'position[1]');
@@ -201,4 +202,31 @@ test('mode believable reports the items not yet at rest (thick pile, seed 1)', (
   const items = mp.scene('thick', 52, 1);
   const out = mp.layoutPile(items, { mode: 'believable' });
   assert.equal(out.report.unsettled, 18);
+});
+
+test('reuse: a card dropped on a laid-out deal starts from the pile below, deterministically', () => {
+  const items = mp.scene('deal', 52, 3);
+  const drop = () => {
+    const before = mp.layoutPile(items.slice(0, 51), { mode: 'believable' });
+    assert.equal(before.report.reused, 0);
+    return mp.layoutPile(items, { mode: 'believable', reuse: true });
+  };
+  const a = drop();
+  assert.equal(a.report.reused, 51);
+  assert.equal(a.report.converged, true);
+  const scratch = mp.layoutPile(items, { mode: 'believable' });
+  assert.equal(scratch.report.reused, 0);
+  // The LP carries only the new card's load.
+  assert.ok(a.report.pivots * 10 < scratch.report.pivots, `${a.report.pivots} vs ${scratch.report.pivots} exchanges`);
+  const check = mp.checkPile(items, a.poses);
+  assert.ok(check.maxPenetration <= 1e-6, `penetration ${check.maxPenetration}`);
+  assert.equal(check.floating, 0);
+  // The same history gives the same bits.
+  const b = drop();
+  a.poses.forEach((p, i) => {
+    for (let k = 0; k < 3; k++) sameBits(b.poses[i].position[k], p.position[k], `item ${i} position[${k}]`);
+    for (let k = 0; k < 4; k++) sameBits(b.poses[i].quaternion[k], p.quaternion[k], `item ${i} quaternion[${k}]`);
+  });
+  // Mode seed ignores it.
+  assert.equal(mp.layoutPile(items, { mode: 'seed', reuse: true }).report.reused, 0);
 });

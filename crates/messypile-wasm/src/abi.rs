@@ -29,9 +29,9 @@ pub const MEASURE_STRIDE: usize = 4;
 /// (−1 when none), below_table, max_drop, floating, max_tilt, mean_tilt`.
 pub const SUMMARY_LEN: usize = 8;
 /// `f64`s of the layout report: `mode, iterations, converged, pivots,
-/// optimal, max_lift, rows, max_settle, past_friction_count, unsettled`
-/// (mode `seed`: only `mode` and zeros).
-pub const REPORT_LEN: usize = 10;
+/// optimal, max_lift, rows, max_settle, past_friction_count, unsettled,
+/// reused` (mode `seed`: only `mode` and zeros).
+pub const REPORT_LEN: usize = 11;
 /// `f64`s of the arrangement parameters (see [`arrange`]).
 pub const PARAMS_LEN: usize = 16;
 
@@ -240,6 +240,7 @@ pub fn encode_report(layout: &Layout) -> [f64; REPORT_LEN] {
     out[8] = layout.past_friction.len() as f64;
     if let Some(r) = &layout.report {
         out[9] = f64::from(r.unsettled);
+        out[10] = r.reused as f64;
     }
     out
 }

@@ -30,7 +30,7 @@ use messypile::{Config, Error, Family, Item};
 use std::cell::RefCell;
 
 /// Version of the buffer ABI; bumped whenever a stride or meaning changes.
-pub const ABI_VERSION: u32 = 1;
+pub const ABI_VERSION: u32 = 2;
 
 /// The module's buffers. One instance per module (wasm32 has one thread).
 #[derive(Default)]
@@ -46,6 +46,8 @@ struct State {
     summary: [f64; SUMMARY_LEN],
     params: [f64; PARAMS_LEN],
     error: Vec<u8>,
+    /// The last believable layout, for `mp_layout_from`.
+    last: Option<messypile::Layout>,
 }
 
 thread_local! {
@@ -93,7 +95,14 @@ fn items_of(state: &State, count: usize) -> Result<Vec<Item>, Error> {
     abi::decode_items(&state.items, &state.ids, count)
 }
 
-fn do_layout(state: &mut State, count: usize, mode: u32, friction: f64, max_iterations: u32) -> Result<(), Error> {
+fn do_layout(
+    state: &mut State,
+    count: usize,
+    mode: u32,
+    friction: f64,
+    max_iterations: u32,
+    from_last: bool,
+) -> Result<(), Error> {
     let mode = abi::mode_from_code(mode)?;
     if !(friction.is_finite() && friction >= 0.0) {
         return Err(Error::InvalidValue {
@@ -104,11 +113,14 @@ fn do_layout(state: &mut State, count: usize, mode: u32, friction: f64, max_iter
     }
     let items = items_of(state, count)?;
     let config = Config { mode, friction, max_iterations: max_iterations.max(1), ..Config::default() };
-    let out = messypile::layout(items, &config)?;
+    let pile = messypile::Pile::new(items)?;
+    let previous = if from_last { state.last.as_ref() } else { None };
+    let out = messypile::layout_pile_from(previous, &pile, &config);
     abi::encode_poses(&out, &mut state.poses);
     abi::encode_details(&out, &mut state.details);
     abi::encode_contacts(&out, &mut state.contacts);
     state.report = abi::encode_report(&out);
+    state.last = out.state.is_some().then_some(out);
     Ok(())
 }
 
@@ -198,7 +210,19 @@ mod exports {
     #[no_mangle]
     pub extern "C" fn mp_layout(count: u32, mode: u32, friction: f64, max_iterations: u32) -> i32 {
         with(|s| {
-            let r = do_layout(s, count as usize, mode, friction, max_iterations);
+            let r = do_layout(s, count as usize, mode, friction, max_iterations, false);
+            status(s, r)
+        })
+    }
+
+    /// [`mp_layout`], in mode `believable` starting from the module's last
+    /// believable layout for the items the two piles share
+    /// (`messypile::layout_from`: a card dropped on a laid-out pile). The
+    /// same as `mp_layout` when there is none or it shares no item.
+    #[no_mangle]
+    pub extern "C" fn mp_layout_from(count: u32, mode: u32, friction: f64, max_iterations: u32) -> i32 {
+        with(|s| {
+            let r = do_layout(s, count as usize, mode, friction, max_iterations, true);
             status(s, r)
         })
     }
