@@ -6,7 +6,7 @@ cd "$(dirname "$0")/../fuzz"
 secs="${1:-60}"
 rustup toolchain list | grep -q nightly || rustup toolchain install nightly --profile minimal
 command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked
-for target in json_scene layout_items wasm_decode; do
+for target in json_scene layout_items layout_from wasm_decode; do
   mkdir -p "corpus/$target"
   echo "== fuzz $target for ${secs}s"
   cargo +nightly fuzz run "$target" "corpus/$target" -- -max_total_time="$secs" -max_len=4096 2>&1 | tail -n 4

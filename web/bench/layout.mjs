@@ -2,6 +2,9 @@
 // median and spread of repeated runs (the machine is noisy: compare ratios
 // within one run). `npm run bench` after `npm run build:wasm && npm run build:lib`.
 //   node bench/layout.mjs [--counts 10,52] [--families deal,scatter] [--runs 9]
+// Mode "drop": the N-th item dropped on the laid-out N − 1 (`reuse: true`,
+// the demo table's case); the N − 1 are laid out again before each run,
+// untimed.
 
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -23,14 +26,16 @@ console.log('|---|---|---|---|---|---|');
 for (const family of families) {
   for (const n of counts) {
     const items = mp.scene(family, n, 1);
-    for (const mode of ['seed', 'believable']) {
-      mp.layoutPile(items, { mode }); // warm-up (JIT, memory growth)
-      const t = [];
-      for (let k = 0; k < runs; k++) {
+    for (const mode of ['seed', 'believable', 'drop']) {
+      const once = () => {
+        if (mode === 'drop') mp.layoutPile(items.slice(0, n - 1), { mode: 'believable' });
         const t0 = performance.now();
-        mp.layoutPile(items, { mode });
-        t.push(performance.now() - t0);
-      }
+        mp.layoutPile(items, mode === 'drop' ? { mode: 'believable', reuse: true } : { mode });
+        return performance.now() - t0;
+      };
+      once(); // warm-up (JIT, memory growth)
+      const t = [];
+      for (let k = 0; k < runs; k++) t.push(once());
       t.sort((a, b) => a - b);
       const f = (v) => v.toFixed(v < 10 ? 2 : 1);
       console.log(`| ${family} | ${n} | ${mode} | ${f(t[Math.floor(runs / 2)])} | ${f(t[0])} | ${f(t[runs - 1])} |`);

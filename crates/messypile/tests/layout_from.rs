@@ -9,6 +9,7 @@
 use messypile::check::measure;
 use messypile::equilibrium::{equilibrium, EquilibriumParams};
 use messypile::{layout, layout_from, Config, Family, Item, Layout, Mode, Pose2, Pose3};
+use proptest::prelude::*;
 
 fn believable() -> Config {
     Config::with_mode(Mode::Believable)
@@ -116,4 +117,29 @@ fn a_state_laid_out_again_on_the_same_items_stays_put() {
     let moved = before.poses().zip(again.poses()).map(|(a, b)| (a.position - b.position).length()).fold(0.0, f64::max);
     assert!(moved < 1e-5, "moved {moved} m");
     assert_rests(&items, &again);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// Any family, any split: the pile laid out from the state of its first
+    /// items reuses exactly those, and neither intersects nor floats.
+    #[test]
+    fn a_pile_laid_out_from_its_first_items_reuses_them_and_is_clean(
+        f in prop::sample::select(Family::ALL.to_vec()),
+        n in 2usize..24,
+        seed in 0u64..1_000_000,
+        split in 0usize..24,
+    ) {
+        let items = f.generate(n, seed);
+        let split = split % (n + 1);
+        let before = layout(items[..split].to_vec(), &believable()).unwrap();
+        let after = layout_from(&before, items.clone(), &believable()).unwrap();
+        prop_assert_eq!(after.report.as_ref().unwrap().reused, split);
+        let poses: Vec<Pose3> = after.poses().collect();
+        let m = measure(&items, &poses);
+        prop_assert!(m.max_penetration <= 1e-6, "penetration {}", m.max_penetration);
+        prop_assert_eq!(m.floating, 0);
+        prop_assert!(poses.iter().all(|p| p.is_finite()));
+    }
 }
