@@ -11,7 +11,7 @@
 //! when every body sleeps (or a step bound: 4 000 per card, 40 000 at once).
 
 use messypile::check::measure;
-use messypile::{layout, Config, Family, Item, Mode, Pose3, Quat, Vec3};
+use messypile::{layout, layout_from, Config, Family, Item, Mode, Pose3, Quat, Vec3};
 use rapier3d::prelude::*;
 use std::time::Instant;
 
@@ -78,6 +78,9 @@ struct Run {
     seconds: f64,
     steps: u32,
     poses: Vec<Pose3>,
+    /// One by one: the time and steps of the last card alone (dropped on
+    /// the settled pile of the others).
+    last: Option<(f64, u32)>,
 }
 
 /// One card at a time: each dropped 1 cm above the pile's current top.
@@ -87,14 +90,18 @@ fn one_by_one(items: &[Item], stiff: bool) -> Run {
     let t = Instant::now();
     let mut steps = 0;
     let mut top = 0.0f64;
+    let mut last = None;
     for item in items {
+        let t_card = Instant::now();
         let (b, c) = card_body(item, top + 0.01);
         let (h, _) = w.insert(b, c);
         handles.push(h);
-        steps += settle(&mut w, 4000);
+        let card_steps = settle(&mut w, 4000);
+        steps += card_steps;
+        last = Some((t_card.elapsed().as_secs_f64(), card_steps));
         top = handles.iter().map(|&h| f64::from(w.bodies[h].translation().y)).fold(0.0, f64::max);
     }
-    Run { seconds: t.elapsed().as_secs_f64(), steps, poses: poses(&w, &handles) }
+    Run { seconds: t.elapsed().as_secs_f64(), steps, poses: poses(&w, &handles), last }
 }
 
 /// All at once: every card released from its own height, 1 mm apart.
@@ -110,7 +117,24 @@ fn all_at_once(items: &[Item], stiff: bool) -> Run {
         })
         .collect();
     let steps = settle(&mut w, 40_000);
-    Run { seconds: t.elapsed().as_secs_f64(), steps, poses: poses(&w, &handles) }
+    Run { seconds: t.elapsed().as_secs_f64(), steps, poses: poses(&w, &handles), last: None }
+}
+
+/// The last card dropped on the laid-out others, from their layout's state
+/// (`layout_from`, mode believable): median of 5.
+fn median_drop(items: &[Item]) -> (f64, Vec<Pose3>) {
+    let config = Config::with_mode(Mode::Believable);
+    let before = layout(items[..items.len() - 1].to_vec(), &config).unwrap_or_else(|e| panic!("{e}"));
+    let mut times = Vec::new();
+    let mut out = Vec::new();
+    for _ in 0..5 {
+        let t = Instant::now();
+        let l = layout_from(&before, items.to_vec(), &config).unwrap_or_else(|e| panic!("{e}"));
+        times.push(t.elapsed().as_secs_f64());
+        out = l.poses().collect();
+    }
+    times.sort_by(f64::total_cmp);
+    (times[2], out)
 }
 
 fn median_layout(items: &[Item], mode: Mode) -> (f64, Vec<Pose3>) {
@@ -150,11 +174,16 @@ pub fn table(counts: &[usize], cases: &[String], case_counts: impl Fn(&str, usiz
         let deck = n as f64 * items[0].bbox.size().y;
         let (tb, pb) = median_layout(&items, Mode::Believable);
         let (ts, ps) = median_layout(&items, Mode::Seed);
-        for (name, t, p) in [("messypile believable", tb, &pb), ("messypile seed", ts, &ps)] {
+        let (td, pd) = median_drop(&items);
+        for (name, how, t, p) in [
+            ("messypile believable", "layout", tb, &pb),
+            ("messypile seed", "layout", ts, &ps),
+            ("messypile believable", "last card (layout_from)", td, &pd),
+        ] {
             let m = measure(&items, p);
             let top = p.iter().map(|q| q.position.y).fold(0.0, f64::max) + items[0].bbox.size().y / 2.0;
             println!(
-                "| {n} | {name} | layout | {:.3} ms | — | {:.1} µm | {} | {:.2} | {} | {:.2} |",
+                "| {n} | {name} | {how} | {:.3} ms | — | {:.1} µm | {} | {:.2} | {} | {:.2} |",
                 t * 1e3,
                 m.max_penetration * 1e6,
                 m.floating,
@@ -178,6 +207,15 @@ pub fn table(counts: &[usize], cases: &[String], case_counts: impl Fn(&str, usiz
                     reordered(&items, &run.poses),
                     run.seconds / tb
                 );
+                if let Some((seconds, steps)) = run.last {
+                    // The interactive case: one card dropped on the settled
+                    // pile, against messypile's `layout_from` of it.
+                    println!(
+                        "| {n} | rapier3d 0.36 {case} | last card | {:.3} s | {steps} | (the pile above) | | | | {:.2} (/ last card) |",
+                        seconds,
+                        seconds / td
+                    );
+                }
             }
         }
     }

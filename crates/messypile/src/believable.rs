@@ -960,8 +960,9 @@ pub fn layout_believable_from(
     // A polished pile leaves its frictionless optimum (the poses and rows
     // before the polish): the next layout's plane phase starts at its own
     // optimum and only the new load moves it, before it polishes again
-    // (measured, the 200th card dropped on a mixed pile: 263 → 193 ms; a
-    // deal's 90 → 81 ms; the same items out of equilibrium).
+    // (measured: criterion's 200th card dropped on a deal of 200 98.0 →
+    // 80.1 ms; on mixed piles of 200, seeds 1–3, median 263 → 193 ms; the
+    // same items out of equilibrium).
     let state = match plane_best {
         Some((_, pth, pforces, prows, pkinds)) => state_of(&pth, &pforces, &prows, &pkinds),
         None => state_of(&th, &forces, &rows, &kinds),
