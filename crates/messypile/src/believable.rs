@@ -107,7 +107,8 @@ use crate::check::{separation, Obb};
 use crate::geom::{Plane, Pose3, Vec2, Vec3};
 use crate::item::Item;
 use crate::layout::{pose_on_plane, Config};
-use crate::pile_lp::{solve_pile_from, Budget, PileRow};
+use crate::mass::SeedMassParams;
+use crate::pile_lp::{solve_pile_with, Budget, PileRow};
 use crate::polygon::{convex_hull_indices, ConvexPolygon};
 use crate::spatial::{Bounds2, Grid};
 
@@ -442,8 +443,8 @@ fn row_starts(n: usize, rows: &[PileRow]) -> Vec<usize> {
 
 /// The rows of this round that stand for the previous round's active rows
 /// (same item, same kind and faces, nearest point within [`MATCH_DISTANCE_M`];
-/// else the item's nearest free row within it), or `None` when any cannot
-/// be found.
+/// else the item's nearest free row within it; else one of its free bound
+/// rows), or `None` when any cannot be found.
 fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[usize]) -> Option<Vec<usize>> {
     let mut out = Vec::with_capacity(prev.len());
     let mut taken = vec![false; kinds.len()];
@@ -480,6 +481,19 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
                 exact.or(near).map(|(id, _)| id)
             }
         };
+        // Lost (the pair no longer overlaps, the point moved away): one of
+        // the item's slope and height bounds stands in, if one is free, so
+        // the round still starts warm (the LP walks back from there).
+        // (Measured with the load-aware cold start, piles of 200, seeds
+        // 0–3: a fan lost a row after round 0 and its rounds 1–3 started
+        // cold, 7 279 exchanges in one of them, where the stand-in left 92;
+        // thick piles 16.7 → 12.9 s with it alone.)
+        let found = found.or_else(|| {
+            [0usize, 2, 4, 1, 3]
+                .into_iter()
+                .map(|b| lo + 4 + b)
+                .find(|&id| id < hi && !taken[id] && matches!(kinds[id], RowKind::Bound(_)))
+        });
         let id = found?;
         taken[id] = true;
         out.push(id);
@@ -658,7 +672,48 @@ struct Round {
     optimal: bool,
 }
 
-fn solve_round(items: &[Item], th: &[Theta], rows: &[PileRow], warm: Option<&[usize]>, work_per_row: u32) -> Round {
+/// Later items whose loads the cold start's objective weighs, per item
+/// ([`crate::mass::load_centers`]).
+pub const START_LOADS: usize = 64;
+
+/// The seed's centre-of-mass parameters as the cold start uses them: loads
+/// only from items whose centres lie over the item (a centre outside it
+/// weighs 0, not the seed's 0.3), and the effective centre kept 30 % of
+/// the item's size from its edges (the seed: 10 %). Measured over deals,
+/// fans, mixed and thick piles of 200 (`Family::generate(200, 0..4)`,
+/// exchanges and time over all rounds): the seed's own parameters made
+/// deals 2.7× faster but fans twice as slow (a fan's later cards lie over
+/// one side of each card, so its centre went to the edge and the start
+/// picked supports the optimum drops); these sped up every family
+/// (deal 2.01 → 1.04 s, fan 5.17 → 4.57 s, mixed 13.6 → 8.7 s, thick 16.7
+/// → 11.3 s).
+pub const START_MASS_PARAMS: SeedMassParams = SeedMassParams { inset_fraction: 0.3, partial_support_weight: 0.0 };
+
+/// The cold start's objective (`pile_lp::solve_pile_with`): each item
+/// placed to lower the height of an effective centre of mass — its own
+/// weight and the loads of the later items over it — rather than of its
+/// own centre alone. The LP's optimum is the same; its start is closer: an
+/// item placed for its own weight tips as soon as the pile above loads it,
+/// and each such tip is an exchange (measured, `examples/probe`, seed 1,
+/// with the seed's parameters: deal 52 154 → 48 exchanges, deal 200
+/// 4 460 → 414 and 732 → 144 ms; see [`START_MASS_PARAMS`] for the ones
+/// used).
+fn start_objective(items: &[Item]) -> Vec<[f64; 3]> {
+    crate::mass::load_centers(items, START_MASS_PARAMS, START_LOADS)
+        .iter()
+        .zip(items)
+        .map(|(p, it)| [it.mass * (p.x - it.pose.x), it.mass * (p.z - it.pose.z), it.mass])
+        .collect()
+}
+
+fn solve_round(
+    items: &[Item],
+    th: &[Theta],
+    rows: &[PileRow],
+    warm: Option<&[usize]>,
+    work_per_row: u32,
+    cold: &[[f64; 3]],
+) -> Round {
     let n = items.len();
     let comp = components(n, rows);
     let mut members: Vec<Vec<usize>> = vec![Vec::new(); n];
@@ -713,7 +768,9 @@ fn solve_round(items: &[Item], th: &[Theta], rows: &[PileRow], warm: Option<&[us
         // input makes a round super-quadratic (see `Config::lp_work_per_row`).
         let size = (lrows.len() + 3 * m.len()) as u64;
         let budget = Budget { pivots: 64 + per * m.len() as u32, work: u64::from(work_per_row).saturating_mul(size) };
-        match solve_pile_from(&c, &lrows, start.as_deref(), budget) {
+        let cold_c: Vec<[f64; 3]> =
+            if start.is_none() && cold.len() == n { m.iter().map(|&i| cold[i]).collect() } else { Vec::new() };
+        match solve_pile_with(&c, &lrows, start.as_deref(), budget, (!cold_c.is_empty()).then_some(&cold_c[..])) {
             Ok(s) => {
                 for (k, &i) in m.iter().enumerate() {
                     delta[i] = s.x[k];
@@ -764,6 +821,7 @@ pub fn layout_believable_from(
         }
     }
     let mut trust = vec![INITIAL_TRUST_REGION; n];
+    let cold = start_objective(items);
     let mut rows = Vec::new();
     let mut kinds = Vec::new();
     // The rows at the candidate poses (built to judge it; the next round's
@@ -806,7 +864,7 @@ pub fn layout_believable_from(
         // all be found again (the optimum moves little between rounds).
         let start = row_starts(n, &rows);
         let warm = if prev_active.is_empty() { None } else { map_active(&prev_active, &prev_up, &kinds, &start) };
-        let round = solve_round(items, &th, &rows, warm.as_deref(), config.lp_work_per_row);
+        let round = solve_round(items, &th, &rows, warm.as_deref(), config.lp_work_per_row, &cold);
         prev_active = round.forces.iter().map(|&(id, _)| kinds[id]).collect();
         prev_up = round.forces.iter().map(|&(id, _)| rows[id].up).collect();
         report.iterations = iter + 1;

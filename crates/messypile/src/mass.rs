@@ -154,6 +154,36 @@ pub fn seed_center_of_mass<'a>(item: &Item, above: impl Iterator<Item = &'a Item
     }
 }
 
+/// Where each item's weight and the loads on it act together, for mode
+/// `believable`'s cold start (`pile_lp::solve_pile_with`): the seed's
+/// effective centre of mass ([`seed_center_of_mass`], with `params`) over
+/// at most `limit` of the later items whose footprints overlap it, the
+/// nearest in placement order, streamed from a grid (O(N · limit), where
+/// all of them would be quadratic in an aligned stack; beyond the first
+/// few the loads of a tall stack all land on its first cards).
+#[must_use]
+pub fn load_centers(items: &[Item], params: SeedMassParams, limit: usize) -> Vec<Vec2> {
+    let polys: Vec<Option<ConvexPolygon>> = items.iter().map(footprint_polygon).collect();
+    let foot: Vec<_> = polys
+        .iter()
+        .zip(items)
+        .map(|(p, it)| {
+            p.as_ref().map_or_else(|| crate::spatial::reach_bounds(it), |p| crate::spatial::polygon_bounds(p.corners()))
+        })
+        .collect();
+    let grid = crate::spatial::Grid::new(&foot);
+    seed_centers_of_mass_with(items, params, |i, out| {
+        if let Some(pi) = &polys[i] {
+            grid.later(&foot, i, |j| {
+                if polys[j].as_ref().is_some_and(|pj| pi.overlaps(pj)) {
+                    out.push(j);
+                }
+                out.len() < limit
+            });
+        }
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

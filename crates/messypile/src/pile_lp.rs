@@ -16,7 +16,10 @@
 //! feasible point where every item has three active rows of its own, so the
 //! active matrix `B₀` is block lower-triangular with 3 × 3 diagonal blocks:
 //! `B₀ x = r` is forward substitution item by item, `B₀ᵀ λ = c` backward,
-//! both O(N). The multipliers `λ` of the active rows are the contact
+//! both O(N). (The items may be placed for another objective than the
+//! LP's, [`solve_pile_with`]: mode `believable` places each for its weight
+//! and the loads expected on it, a start the optimum is nearer to.) The
+//! multipliers `λ` of the active rows are the contact
 //! forces. Where they are all ≥ 0 the start is optimal: a static
 //! equilibrium. Otherwise the row with the most negative force is released
 //! (the item tips off that support, carrying what lies on it), the step
@@ -671,6 +674,24 @@ pub fn solve_pile_from(
     start: Option<&[usize]>,
     budget: Budget,
 ) -> Result<PileSolution, PileLpError> {
+    solve_pile_with(c, rows, start, budget, None)
+}
+
+/// [`solve_pile_from`] whose cold start, if it comes to one, places each
+/// item by `cold` instead of `c` (one objective per item): any objective
+/// gives a feasible start vertex, and one that foresees the loads from
+/// above picks supports the optimum keeps (see the believable layout's
+/// start objective). The optimum sought is `c`'s either way.
+///
+/// # Errors
+/// As [`solve_pile`].
+pub fn solve_pile_with(
+    c: &[[f64; 3]],
+    rows: &[PileRow],
+    start: Option<&[usize]>,
+    budget: Budget,
+    cold: Option<&[[f64; 3]]>,
+) -> Result<PileSolution, PileLpError> {
     // Break degeneracy: loosen row r by a tiny, fixed, row-dependent amount
     // (at most 2 pm), so no two rows meet a vertex at exactly the same
     // slack and pivots are rarely degenerate (Charnes 1952, in spirit).
@@ -719,7 +740,7 @@ pub fn solve_pile_from(
             (x, w)
         }
         None => {
-            let (tri, x) = cold_start(c, &perturbed)?;
+            let (tri, x) = cold_start(cold.filter(|v| v.len() == n).unwrap_or(c), &perturbed)?;
             (x, tri.w0)
         }
     };

@@ -63,9 +63,10 @@ fn mode_seed_ignores_the_previous_layout() {
 #[test]
 fn a_card_dropped_on_a_laid_out_deal_reuses_the_pile_below() {
     // The web table's case: a 52-card deal, its last card dropped on the
-    // 51 already down. The warm start needs a handful of LP exchanges where
-    // the layout from scratch needs a hundred and more, and the result
-    // rests as well.
+    // 51 already down. The warm start needs a few LP exchanges where the
+    // layout from scratch needs several times more (2 against 16; 61 before
+    // the cold start weighed the loads from above), and the result rests
+    // as well.
     let items = Family::Deal.generate(52, 3);
     let before = layout(items[..51].to_vec(), &believable()).unwrap();
     let scratch = layout(items.clone(), &believable()).unwrap();
@@ -73,7 +74,7 @@ fn a_card_dropped_on_a_laid_out_deal_reuses_the_pile_below() {
     let (r, s) = (after.report.clone().unwrap(), scratch.report.clone().unwrap());
     assert_eq!(r.reused, 51);
     assert!(r.converged && r.optimal, "{r:?}");
-    assert!(r.pivots * 10 < s.pivots, "{} exchanges against {} from scratch", r.pivots, s.pivots);
+    assert!(r.pivots * 4 < s.pivots, "{} exchanges against {} from scratch", r.pivots, s.pivots);
     assert_rests(&items, &after);
     // The cards already down move only as the new load moves them: well
     // under a millimetre here.
