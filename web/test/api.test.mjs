@@ -217,7 +217,7 @@ test('reuse: a card dropped on a laid-out deal starts from the pile below, deter
   const scratch = mp.layoutPile(items, { mode: 'believable' });
   assert.equal(scratch.report.reused, 0);
   // The LP carries only the new card's load (natively 2 exchanges against
-  // 16 from scratch).
+  // 61 from scratch).
   assert.ok(a.report.pivots * 4 < scratch.report.pivots, `${a.report.pivots} vs ${scratch.report.pivots} exchanges`);
   const check = mp.checkPile(items, a.poses);
   assert.ok(check.maxPenetration <= 1e-6, `penetration ${check.maxPenetration}`);

@@ -676,6 +676,16 @@ struct Round {
 /// ([`crate::mass::load_centers`]).
 pub const START_LOADS: usize = 64;
 
+/// Components of fewer items start cold from their own centres. Measured
+/// (`Family::generate(N, 0..)`, exchanges and time over all rounds, the
+/// load-aware start against without it): at 52 items, 12 seeds, deals
+/// 1 570 → 1 404 exchanges and mixed piles 7 051 → 5 417, but single piles
+/// both ways (the criterion pile, seed 1: deal 154 → 343, mixed 637 →
+/// 1 099), no time gained on deals; at 100, 8 seeds, deals 0.46 → 0.37 s,
+/// mixed 2.40 → 2.11 s; at 200 deals twice as fast. A tall pile's cold
+/// start is where the exchanges grow faster than the items.
+pub const START_MIN_ITEMS: usize = 64;
+
 /// The seed's centre-of-mass parameters as the cold start uses them: loads
 /// only from items whose centres lie over the item (a centre outside it
 /// weighs 0, not the seed's 0.3), and the effective centre kept 30 % of
@@ -684,9 +694,10 @@ pub const START_LOADS: usize = 64;
 /// exchanges and time over all rounds): the seed's own parameters made
 /// deals 2.7× faster but fans twice as slow (a fan's later cards lie over
 /// one side of each card, so its centre went to the edge and the start
-/// picked supports the optimum drops); these sped up every family
-/// (deal 2.01 → 1.04 s, fan 5.17 → 4.57 s, mixed 13.6 → 8.7 s, thick 16.7
-/// → 11.3 s).
+/// picked supports the optimum drops); these, with the bound stand-ins of
+/// `map_active`, sped up every family (deal 2.01 → 1.04 s, fan 5.17 →
+/// 4.57 s, mixed 13.6 → 8.7 s, thick 16.7 → 11.3 s, before thick items
+/// were left out of it: see `start_objective`).
 pub const START_MASS_PARAMS: SeedMassParams = SeedMassParams { inset_fraction: 0.3, partial_support_weight: 0.0 };
 
 /// The cold start's objective (`pile_lp::solve_pile_with`): each item
@@ -695,14 +706,23 @@ pub const START_MASS_PARAMS: SeedMassParams = SeedMassParams { inset_fraction: 0
 /// own centre alone. The LP's optimum is the same; its start is closer: an
 /// item placed for its own weight tips as soon as the pile above loads it,
 /// and each such tip is an exchange (measured, `examples/probe`, seed 1,
-/// with the seed's parameters: deal 52 154 → 48 exchanges, deal 200
-/// 4 460 → 414 and 732 → 144 ms; see [`START_MASS_PARAMS`] for the ones
-/// used).
+/// with the seed's parameters: deal 200 4 460 → 414 exchanges, 732 →
+/// 144 ms; see [`START_MASS_PARAMS`] for the ones used and
+/// [`START_MIN_ITEMS`] for the piles it is used on; BENCHMARKS.md,
+/// "a cold start that foresees the loads", for the report's figures).
 fn start_objective(items: &[Item]) -> Vec<[f64; 3]> {
     crate::mass::load_centers(items, START_MASS_PARAMS, START_LOADS)
         .iter()
         .zip(items)
-        .map(|(p, it)| [it.mass * (p.x - it.pose.x), it.mass * (p.z - it.pose.z), it.mass])
+        .map(|(p, it)| {
+            // Thin items only: the seed's model of loads is a card's (flat,
+            // loaded where the later centres lie over it); for tiles, dice
+            // and tokens it made the start worse (the report's thick piles
+            // of 200: 4 897 items out of equilibrium with it, 4 780 without
+            // it for them; mixed 424 → 397).
+            let p = if is_thin(it) { *p } else { it.center_2d() };
+            [it.mass * (p.x - it.pose.x), it.mass * (p.z - it.pose.z), it.mass]
+        })
         .collect()
 }
 
@@ -768,8 +788,11 @@ fn solve_round(
         // input makes a round super-quadratic (see `Config::lp_work_per_row`).
         let size = (lrows.len() + 3 * m.len()) as u64;
         let budget = Budget { pivots: 64 + per * m.len() as u32, work: u64::from(work_per_row).saturating_mul(size) };
-        let cold_c: Vec<[f64; 3]> =
-            if start.is_none() && cold.len() == n { m.iter().map(|&i| cold[i]).collect() } else { Vec::new() };
+        let cold_c: Vec<[f64; 3]> = if start.is_none() && cold.len() == n && m.len() >= START_MIN_ITEMS {
+            m.iter().map(|&i| cold[i]).collect()
+        } else {
+            Vec::new()
+        };
         match solve_pile_with(&c, &lrows, start.as_deref(), budget, (!cold_c.is_empty()).then_some(&cold_c[..])) {
             Ok(s) => {
                 for (k, &i) in m.iter().enumerate() {

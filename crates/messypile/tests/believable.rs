@@ -167,7 +167,7 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-const BELIEVABLE_CORPUS_HASH: u64 = 0x87cc_cd1c_5f9e_6579;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x2dee_c2cd_5b24_dbe7;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the

@@ -64,9 +64,8 @@ fn mode_seed_ignores_the_previous_layout() {
 fn a_card_dropped_on_a_laid_out_deal_reuses_the_pile_below() {
     // The web table's case: a 52-card deal, its last card dropped on the
     // 51 already down. The warm start needs a few LP exchanges where the
-    // layout from scratch needs several times more (2 against 16; 61 before
-    // the cold start weighed the loads from above), and the result rests
-    // as well.
+    // layout from scratch needs many times more (2 against 61), and the
+    // result rests as well.
     let items = Family::Deal.generate(52, 3);
     let before = layout(items[..51].to_vec(), &believable()).unwrap();
     let scratch = layout(items.clone(), &believable()).unwrap();
