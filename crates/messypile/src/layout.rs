@@ -11,7 +11,7 @@ use crate::believable::{layout_believable_from, BelievableReport, ContactForce, 
 use crate::error::Error;
 use crate::geom::{Plane, Pose2, Pose3, Quat, Vec2, Vec3};
 use crate::item::{Item, Pile};
-use crate::mass::{footprint_polygon, seed_centers_of_mass, SeedMassParams};
+use crate::mass::{footprint_polygon, load_centers, seed_centers_of_mass, SeedMassParams};
 use crate::polygon::ConvexPolygon;
 use crate::spatial::Grid;
 use crate::support::{BoundedConvexHull, Support, SupportSearch};
@@ -335,26 +335,8 @@ fn layout_seed(items: &[Item], config: &Config) -> Layout {
         (reach, grid)
     });
     let centers = if config.spatial_index {
-        let polys: Vec<Option<ConvexPolygon>> = items.iter().map(footprint_polygon).collect();
-        let foot: Vec<_> = polys
-            .iter()
-            .zip(items)
-            .map(|(p, it)| {
-                p.as_ref()
-                    .map_or_else(|| crate::spatial::reach_bounds(it), |p| crate::spatial::polygon_bounds(p.corners()))
-            })
-            .collect();
-        let grid = Grid::new(&foot);
-        crate::mass::seed_centers_of_mass_with(items, config.seed_mass, |i, out| {
-            if let Some(pi) = &polys[i] {
-                grid.later(&foot, i, |j| {
-                    if polys[j].as_ref().is_some_and(|pj| pi.overlaps(pj)) {
-                        out.push(j);
-                    }
-                    true
-                });
-            }
-        })
+        // Every later overlapping item, streamed from a grid.
+        load_centers(items, config.seed_mass, usize::MAX)
     } else {
         seed_centers_of_mass(items, config.seed_mass)
     };

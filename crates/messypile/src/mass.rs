@@ -154,13 +154,14 @@ pub fn seed_center_of_mass<'a>(item: &Item, above: impl Iterator<Item = &'a Item
     }
 }
 
-/// Where each item's weight and the loads on it act together, for mode
-/// `believable`'s cold start (`pile_lp::solve_pile_with`): the seed's
-/// effective centre of mass ([`seed_center_of_mass`], with `params`) over
-/// at most `limit` of the later items whose footprints overlap it, the
-/// nearest in placement order, streamed from a grid (O(N · limit), where
-/// all of them would be quadratic in an aligned stack; beyond the first
-/// few the loads of a tall stack all land on its first cards).
+/// The seed's effective centre of mass ([`seed_center_of_mass`], with
+/// `params`) over at most `limit` of the later items whose footprints
+/// overlap each item, the nearest in placement order, streamed from a grid:
+/// mode `seed` with its spatial index (`limit` unbounded: the same centres
+/// as [`seed_centers_of_mass`]), and mode `believable`'s cold start
+/// (`pile_lp::solve_pile_with`; a bounded `limit` makes it O(N · limit),
+/// where all of them would be quadratic in an aligned stack — beyond the
+/// first few the loads of a tall stack all land on its first cards).
 #[must_use]
 pub fn load_centers(items: &[Item], params: SeedMassParams, limit: usize) -> Vec<Vec2> {
     let polys: Vec<Option<ConvexPolygon>> = items.iter().map(footprint_polygon).collect();
