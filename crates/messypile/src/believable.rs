@@ -844,7 +844,9 @@ pub fn layout_believable_from(
         }
     }
     let mut trust = vec![INITIAL_TRUST_REGION; n];
-    let cold = start_objective(items);
+    // Only a component of START_MIN_ITEMS or more uses it, and none can be
+    // larger than the pile: a smaller pile skips the overlap pass.
+    let cold = if n >= START_MIN_ITEMS { start_objective(items) } else { Vec::new() };
     let mut rows = Vec::new();
     let mut kinds = Vec::new();
     // The rows at the candidate poses (built to judge it; the next round's
