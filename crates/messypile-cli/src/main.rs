@@ -31,7 +31,7 @@ struct Cli {
 enum Command {
     /// Read a scene (JSON; stdin when FILE is absent or `-`) and write its layout to stdout.
     Layout {
-        /// Solver: `seed` (the TabletopKit sample). Overrides the scene's `mode`.
+        /// Solver: `believable` (the default) or `seed` (the TabletopKit sample). Overrides the scene's `mode`.
         #[arg(long)]
         mode: Option<String>,
         /// Friction coefficient μ ≥ 0 (mode `believable` reports items tilted past atan μ).
@@ -51,8 +51,8 @@ enum Command {
     },
     /// Lay out a built-in 52-card deal, print a summary and draw it to an SVG file.
     Demo {
-        /// Solver.
-        #[arg(long, default_value = "seed")]
+        /// Solver: `believable` or `seed`.
+        #[arg(long, default_value = "believable")]
         mode: String,
         /// Scene family of the built-in pile.
         #[arg(long, default_value = "deal")]

@@ -37,11 +37,27 @@ fn layout_matches_checked_in_expected_files() {
 fn layout_reads_stdin_when_file_is_absent_or_dash() {
     let scene = std::fs::read_to_string(data("lean.scene.json")).unwrap();
     let want = std::fs::read_to_string(data("lean.seed.layout.json")).unwrap();
-    for args in [&["layout"][..], &["layout", "-"][..]] {
+    for args in [&["layout", "--mode", "seed"][..], &["layout", "--mode", "seed", "-"][..]] {
         let out = run_stdin(args, &scene);
         assert!(out.status.success());
         assert_eq!(String::from_utf8(out.stdout).unwrap(), want);
     }
+}
+
+#[test]
+fn layout_defaults_to_mode_believable() {
+    // DESIGN §3: believable is the default; a scene without "mode" and no
+    // --mode lays out exactly as with --mode believable.
+    let scene = std::fs::read_to_string(data("deal12.scene.json")).unwrap();
+    assert!(!scene.contains("\"mode\""));
+    let default = run_stdin(&["layout"], &scene);
+    let believable = run_stdin(&["layout", "--mode", "believable"], &scene);
+    assert!(default.status.success() && believable.status.success());
+    assert_eq!(default.stdout, believable.stdout);
+    let text = String::from_utf8(default.stdout).unwrap();
+    assert!(text.contains("\"mode\":\"believable\""), "{text}");
+    let seed = run_stdin(&["layout", "--mode", "seed"], &scene);
+    assert_ne!(seed.stdout, text.as_bytes());
 }
 
 #[test]

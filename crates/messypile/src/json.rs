@@ -12,7 +12,8 @@
 //! Per item: `id` (string), `x`, `z` (numbers, metres) are required; `yaw`
 //! (radians, default 0) and `mass` (default 1) are optional; the box is
 //! either `min` and `max` (local corners) or `size` `[w, h, d]` (centred on
-//! the local origin). At the top level, `mode` (`"seed"`) is optional.
+//! the local origin). At the top level, `mode` (`"believable"`, the default, or
+//! `"seed"`) is optional.
 //!
 //! A **layout** is the same with `position` `[x, y, z]` and `rotation`
 //! `[x, y, z, w]` on every item; a scene reader accepts and ignores those,

@@ -19,15 +19,19 @@ use crate::support::{BoundedConvexHull, Support, SupportSearch};
 /// Which solver lays the pile out.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Mode {
-    /// The TabletopKit sample, faithfully, limitations included (DESIGN §2).
-    /// The default for now (see [`Mode::Believable`]).
-    #[default]
+    /// The TabletopKit sample, faithfully, limitations included (DESIGN §2):
+    /// fast (a 52-card deal in ~0.6 ms), but tilted and thick items may
+    /// intersect or float and many piles would not stand.
     Seed,
-    /// Least potential energy subject to exact non-penetration: no
-    /// intersection, nothing floating, every item in static equilibrium
-    /// (DESIGN §3, [`crate::believable`]). Work in progress: it will become
-    /// the default once it meets its targets on every scene family (some
-    /// dense 52-card deals and thick piles do not reach the LP optimum yet).
+    /// The default: least potential energy subject to exact
+    /// non-penetration (DESIGN §3, [`crate::believable`]). Guarantees no
+    /// intersection past 1 µm and nothing floating on every input; every
+    /// item in static equilibrium on card piles up to ~100 items, with the
+    /// exceptions reported ([`Layout::past_friction`],
+    /// [`BelievableReport::unsettled`]); thick piles (tiles and dice) still
+    /// leave items out of equilibrium (README, "What mode believable does
+    /// not do yet"). Costs 10–200× mode `seed` (BENCHMARKS.md).
+    #[default]
     Believable,
 }
 
@@ -60,7 +64,7 @@ impl core::fmt::Display for Mode {
 /// Everything that tunes a layout, with documented defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Config {
-    /// The solver. Default [`Mode::Seed`] (for now).
+    /// The solver. Default [`Mode::Believable`].
     pub mode: Mode,
     /// The seed centre-of-mass solver's parameters (inset 0.1, partial
     /// support weight 0.3). Mode `seed` only.

@@ -15,9 +15,14 @@
 //!     Item::new("AS", Pose2::new(0.0, 0.0, 0.0), poker_card_box()),
 //!     Item::new("KH", Pose2::new(0.04, 0.0, 0.3), poker_card_box()),
 //! ];
-//! let out = layout(items, &Config::with_mode(Mode::Seed)).unwrap();
+//! // Mode believable, the default: no intersection, nothing floating.
+//! let out = layout(items.clone(), &Config::default()).unwrap();
 //! let top = out.items[1].pose;
 //! assert!(top.position.y > 0.0003); // resting on the first card, tilted
+//! assert_eq!(out.report.unwrap().reused, 0);
+//! // Mode seed: the TabletopKit sample, faster, without those guarantees.
+//! let seed = layout(items, &Config::with_mode(Mode::Seed)).unwrap();
+//! assert_eq!(seed.mode, Mode::Seed);
 //! ```
 //!
 //! Conventions (metres, Y up, table `y = 0`, yaw counter-clockwise seen from

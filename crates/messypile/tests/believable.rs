@@ -327,3 +327,17 @@ fn fan_of_52_cards_seed_4_is_held_by_friction_everywhere() {
     assert!(v.penetration <= 1e-6 && v.floating == 0, "penetration {} floating {}", v.penetration, v.floating);
     assert_eq!(v.unbalanced, 0, "out of equilibrium");
 }
+
+#[test]
+fn believable_is_the_default_mode() {
+    // DESIGN §3: mode believable is the default, in the engine as in the
+    // command line and the TypeScript API.
+    assert_eq!(Mode::default(), Mode::Believable);
+    assert_eq!(Config::default().mode, Mode::Believable);
+    let items = Family::Deal.generate(10, 3);
+    let a = layout(items.clone(), &Config::default()).unwrap();
+    let b = layout(items, &Config::with_mode(Mode::Believable)).unwrap();
+    assert_eq!(a.mode, Mode::Believable);
+    assert!(a.report.is_some());
+    assert_eq!(a.poses().collect::<Vec<_>>(), b.poses().collect::<Vec<_>>());
+}
