@@ -195,13 +195,13 @@ test('bad options and bad poses raise typed errors', () => {
 });
 
 test('mode believable reports the items not yet at rest (thick pile, seed 1)', () => {
-  // Natively `messypile deal --family thick --count 52` (seed 1) leaves 18
+  // Natively `messypile deal --family thick --count 52` (seed 1) leaves 19
   // items held by trust-region bounds (12 before session 5's new-overlap
-  // penalty, which rejects more of this pile's steps); the module must say
-  // the same.
+  // penalty, which rejects more of this pile's steps; 18 before session 7's
+  // closing rounds); the module must say the same.
   const items = mp.scene('thick', 52, 1);
   const out = mp.layoutPile(items, { mode: 'believable' });
-  assert.equal(out.report.unsettled, 18);
+  assert.equal(out.report.unsettled, 19);
 });
 
 test('reuse: a card dropped on a laid-out deal starts from the pile below, deterministically', () => {

@@ -84,9 +84,13 @@
 //! region, as any other does: one pile whose first steps made a new
 //! overlap went 0 → 96 items out, crawling on with all its regions small).
 //!
-//! A final exact pass ([`crate::check`]'s separating-axis test) lifts each
-//! item, in placement order, along its normal by whatever penetration the
-//! linearisation left, so no output ever intersects.
+//! An SLP that reaches its round bound unconverged takes two closing
+//! rounds with tiny trust regions ([`CLOSING_ROUNDS`]), so the contacts of
+//! the state it returns are the geometry's, not a long step's
+//! linearisation. A final exact pass ([`crate::check`]'s separating-axis
+//! test) lifts each item, in placement order, along its normal by exactly
+//! what clears it ([`crate::check::overlap_interval`]), so no output ever
+//! intersects.
 //!
 //! Rows are pruned: a pair whose whole overlap lies under a third item
 //! placed between them is implied by that item's own rows. Connected
@@ -741,8 +745,20 @@ fn solve_round(
         members[c].push(i);
     }
     let mut rows_of: Vec<Vec<usize>> = vec![Vec::new(); n];
+    // Each row's index within its component's LP.
+    let mut lid = vec![0usize; rows.len()];
     for (id, r) in rows.iter().enumerate() {
+        lid[id] = rows_of[comp[r.up]].len();
         rows_of[comp[r.up]].push(id);
+    }
+    // The warm start split by component, in local row ids: one pass over
+    // it, not one per component (a 10 000-item scatter has thousands of
+    // components: per-component passes over every row took 5.3 s of its
+    // 5.4 s layout, against 1.3 s in all before warm starts became the
+    // rule in session 6).
+    let mut warm_of: Vec<Vec<usize>> = vec![Vec::new(); if warm.is_some() { n } else { 0 }];
+    for &id in warm.unwrap_or(&[]) {
+        warm_of[comp[rows[id].up]].push(lid[id]);
     }
     let mut delta = vec![[0.0; 3]; n];
     let mut forces = Vec::new();
@@ -773,12 +789,8 @@ fn solve_round(
             .collect();
         let per = PIVOTS_PER_ITEM;
         // The warm start restricted to this component, in local row ids.
-        let start: Option<Vec<usize>> = warm.and_then(|w| {
-            let mut lid = vec![usize::MAX; rows.len()];
-            for (k, &id) in rows_of[root].iter().enumerate() {
-                lid[id] = k;
-            }
-            let mine: Vec<usize> = w.iter().filter(|&&id| comp[rows[id].up] == root).map(|&id| lid[id]).collect();
+        let start: Option<&[usize]> = warm.and_then(|_| {
+            let mine = &warm_of[root][..];
             // All of its items' rows, or (a pile that grew, see
             // `PileState`) those of its first items: the LP places the
             // others on top.
@@ -793,7 +805,7 @@ fn solve_round(
         } else {
             Vec::new()
         };
-        match solve_pile_with(&c, &lrows, start.as_deref(), budget, (!cold_c.is_empty()).then_some(&cold_c[..])) {
+        match solve_pile_with(&c, &lrows, start, budget, (!cold_c.is_empty()).then_some(&cold_c[..])) {
             Ok(s) => {
                 for (k, &i) in m.iter().enumerate() {
                     delta[i] = s.x[k];
@@ -866,11 +878,21 @@ pub fn layout_believable_from(
     report.reused = reused;
     let total_mass: f64 = items.iter().map(|it| it.mass).sum();
     let mut stalled = 0u32;
+    let mut closing = 0u32;
     let mut vertical = false;
     let mut plane_best: Option<Snapshot> = None;
-    for iter in 0..config.max_iterations.max(1) + POLISH_ROUNDS {
-        if iter == config.max_iterations.max(1) && !vertical {
-            break;
+    for iter in 0..config.max_iterations.max(1) + POLISH_ROUNDS.max(CLOSING_ROUNDS) {
+        if iter >= config.max_iterations.max(1) && !vertical {
+            // At the bound: the closing rounds (`CLOSING_ROUNDS`), then stop.
+            if closing == CLOSING_ROUNDS {
+                break;
+            }
+            if closing == 0 {
+                for t in &mut trust {
+                    *t = t.min(CLOSING_TRUST_REGION);
+                }
+            }
+            closing += 1;
         }
         // Rows depend on the trust regions only through the bounds' right-hand
         // sides, so a round after a rejection (same poses) or after an
@@ -954,7 +976,7 @@ pub fn layout_believable_from(
                     if round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
                         trust[j] *= 0.5;
                     }
-                } else if round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
+                } else if closing == 0 && round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
                     trust[j] = (trust[j] * 2.0).min(MAX_TRUST_REGION);
                 }
             }
@@ -987,7 +1009,7 @@ pub fn layout_believable_from(
                     matches!(kinds[id], RowKind::Bound(_)) && l > UNSETTLED_FORCE * items[rows[id].up].mass
                 })
             };
-            if !vertical && (done || stalled >= STALLED_ROUNDS) && tilted_thin() && !held() {
+            if closing == 0 && !vertical && (done || stalled >= STALLED_ROUNDS) && tilted_thin() && !held() {
                 vertical = true;
                 for t in &mut trust {
                     *t = t.min(POLISH_TRUST_REGION);
@@ -1081,6 +1103,24 @@ pub fn layout_believable_from(
     }
     (poses, per, report, state)
 }
+
+/// Rounds an SLP that reaches [`Config::max_iterations`](crate::Config)
+/// without converging takes after it, with every slope's trust region at
+/// most [`CLOSING_TRUST_REGION`], no polish and no region growing. The
+/// state at the bound comes from a step of up to a tenth of a radian, whose
+/// linearisation error leaves the contacts the LP counted on micrometres
+/// open (a card carrying a heap on a die's corner, 4 µm off it: the check
+/// then finds nothing under the heap) and the exact pass lifts; a step
+/// within 1e-4 has an error of ~1e-9 m, so the closing rounds' contacts are
+/// the geometry's. Measured (thick piles of 52, seeds 0–41, with the exact
+/// lift of `lift_clear`; items out of equilibrium): 0 rounds 848, 1 → 790,
+/// 2 → 775, 4 → 772; 2 rounds with regions of 1e-3 812, of 1e-5 815; thick
+/// 100, seeds 0–7, 400 → 381; mixed 100 (seeds 0–11) and 200 (1–3)
+/// unchanged; piles that converge never reach it.
+pub const CLOSING_ROUNDS: u32 = 2;
+
+/// Trust region of the closing rounds ([`CLOSING_ROUNDS`]), rad.
+pub const CLOSING_TRUST_REGION: f64 = 1e-4;
 
 /// Rounds the vertical-force polish may take after the frictionless SLP
 /// has converged (beyond [`Config::max_iterations`](crate::Config)). Its
@@ -1201,11 +1241,13 @@ pub const STALLED_ROUNDS: u32 = 2;
 /// The SLP stops when every trust region has shrunk below this (rad).
 pub const MIN_TRUST_REGION: f64 = 1e-6;
 
-/// Lifting along the normal is used only where it opens the gap at least
-/// this fast (n · separating axis); otherwise the box goes straight up.
+/// An item under the table is lifted along its normal only if the normal
+/// rises at least this fast (its y component); otherwise straight up.
 pub const LIFT_MIN_ALIGNMENT: f64 = 0.2;
 
-/// Rounds of lifting along the normal before the straight-up last resort.
+/// Steps of lifting along one direction (each clears every box the item
+/// meets there; a step can bring it into new ones) before the next
+/// direction is tried.
 pub const LIFT_ROUNDS: usize = 32;
 
 /// The settling pass: each item, in placement order, moves straight down
@@ -1272,82 +1314,106 @@ pub const SETTLE_TOLERANCE_M: f64 = 1e-7;
 /// The exact pass: each item, in placement order, is lifted along its
 /// normal until it intersects neither the table nor any earlier item.
 /// Returns the largest lift.
+///
+/// Each step moves the item by exactly what clears every box it meets
+/// ([`crate::check::overlap_interval`]: the moves along the normal for
+/// which the two intersect are an interval, and the step goes to its far
+/// end). Thick piles, seed 5 of 52 items: a card whose edge entered a
+/// die's side face by 0.2 mm (separating axis nearly horizontal) opens
+/// along its normal at 0.09 of the lift, past the old per-axis rule's
+/// alignment bound, so it went straight up over the die — 34 mm — and the
+/// pile above it followed: 13 cm of lifts, 41 of 52 items out of
+/// equilibrium after the settling pass.
 fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
     let mut max_lift = 0.0f64;
     let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
-    // The earlier boxes that can touch box j (bounds overlap), and how far
-    // the worst of them or the table reaches into it along n.
-    // How far box j must move along n to clear the table and every earlier
-    // box it meets (None: n does not open the gap, j is under or beside
-    // one of them), and the highest top among those it meets.
-    let need_of = |boxes: &[Obb], j: usize, n: Vec3| -> (Option<f64>, f64) {
-        let mut need = Some(0.0f64);
-        let mut top = f64::NEG_INFINITY;
-        let low = boxes[j].lowest();
-        if low < 0.0 {
-            need = need.map(|v| v.max(-low / n.y.max(1e-3)));
-            top = top.max(0.0);
-        }
-        let (lo_j, hi_j) = boxes[j].aabb();
-        for bi in &boxes[..j] {
-            let (lo_i, hi_i) = bi.aabb();
-            if lo_i.x > hi_j.x
-                || lo_j.x > hi_i.x
-                || lo_i.z > hi_j.z
-                || lo_j.z > hi_i.z
-                || lo_i.y > hi_j.y
-                || lo_j.y > hi_i.y
-            {
-                continue;
-            }
-            let (s, axis) = separation(bi, &boxes[j]);
-            if s < 0.0 {
-                top = top.max(hi_i.y);
-                // Moving j by d along n opens the gap on `axis` by d (n·axis).
-                let along = n.dot(axis);
-                need = if along > LIFT_MIN_ALIGNMENT { need.map(|v| v.max(-s / along)) } else { None };
-            }
-        }
-        (need, top)
-    };
     for j in 0..items.len() {
         let n = poses[j].up();
         let mut total = 0.0;
+        // Along the normal first; straight up if the normal cannot clear
+        // (it runs parallel to a face it overlaps); above the highest box
+        // it meets as the last resort.
         let mut clear = false;
-        for _round in 0..LIFT_ROUNDS {
-            let (need, top) = need_of(&boxes, j, n);
-            match need {
-                Some(v) if !(v > 0.0) => {
-                    clear = true;
-                    break;
-                }
-                Some(v) => {
-                    // A hair more than needed, so the separation is ≥ 0 after rounding.
-                    let d = v * (1.0 + 1e-9) + 1e-15;
-                    poses[j].position += n * d;
-                    total += d;
-                }
-                None => {
-                    // The last resort, always enough: straight up until the
-                    // box is above everything it meets. The settling pass
-                    // then lowers it exactly onto the first thing below.
-                    let d = (top - boxes[j].lowest()).max(0.0) * (1.0 + 1e-9) + 1e-12;
-                    poses[j].position.y += d;
-                    total += d;
+        for dir in [n, Vec3::Y] {
+            let start = poses[j].position;
+            let mut moved = 0.0;
+            for _round in 0..LIFT_ROUNDS {
+                match clearing_step(&boxes, j, dir) {
+                    Some(0.0) => {
+                        clear = true;
+                        break;
+                    }
+                    Some(t) => {
+                        // A hair more than needed, so the separation is ≥ 0 after rounding.
+                        let d = t * (1.0 + 1e-9) + 1e-15;
+                        poses[j].position += dir * d;
+                        moved += d;
+                        boxes[j] = Obb::new(&items[j], poses[j]);
+                    }
+                    None => break,
                 }
             }
+            if clear {
+                total += moved;
+                break;
+            }
+            poses[j].position = start;
             boxes[j] = Obb::new(&items[j], poses[j]);
         }
         if !clear {
-            let (_, top) = need_of(&boxes, j, n);
-            if top.is_finite() {
-                let d = (top - boxes[j].lowest()).max(0.0) * (1.0 + 1e-9) + 1e-12;
-                poses[j].position.y += d;
-                boxes[j] = Obb::new(&items[j], poses[j]);
-                total += d;
+            // Straight up above everything it meets; the settling pass
+            // lowers it exactly onto the first thing below.
+            let mut top = 0.0f64;
+            let (lo_j, hi_j) = boxes[j].aabb();
+            for bi in &boxes[..j] {
+                let (lo_i, hi_i) = bi.aabb();
+                if lo_i.x <= hi_j.x && lo_j.x <= hi_i.x && lo_i.z <= hi_j.z && lo_j.z <= hi_i.z {
+                    top = top.max(hi_i.y);
+                }
             }
+            let d = (top - boxes[j].lowest()).max(0.0) * (1.0 + 1e-9) + 1e-12;
+            poses[j].position.y += d;
+            boxes[j] = Obb::new(&items[j], poses[j]);
+            total += d;
         }
         max_lift = max_lift.max(total);
     }
     max_lift
+}
+
+/// How far box `j` must move along `dir` to clear the table and every
+/// earlier box it intersects now (0 when it intersects none); `None` when
+/// moving along `dir` cannot clear one of them.
+fn clearing_step(boxes: &[Obb], j: usize, dir: Vec3) -> Option<f64> {
+    let mut need = 0.0f64;
+    let low = boxes[j].lowest();
+    if low < 0.0 {
+        if !(dir.y > LIFT_MIN_ALIGNMENT) {
+            return None;
+        }
+        need = -low / dir.y;
+    }
+    let (lo_j, hi_j) = boxes[j].aabb();
+    for bi in &boxes[..j] {
+        let (lo_i, hi_i) = bi.aabb();
+        if lo_i.x > hi_j.x
+            || lo_j.x > hi_i.x
+            || lo_i.z > hi_j.z
+            || lo_j.z > hi_i.z
+            || lo_i.y > hi_j.y
+            || lo_j.y > hi_i.y
+        {
+            continue;
+        }
+        if separation(bi, &boxes[j]).0 >= 0.0 {
+            continue;
+        }
+        match crate::check::overlap_interval(&boxes[j], bi, dir) {
+            Some((_, hi)) if hi.is_finite() => need = need.max(hi),
+            Some(_) => return None,
+            // Intersecting now, so 0 is in the interval; rounding only.
+            None => {}
+        }
+    }
+    Some(need.max(0.0))
 }

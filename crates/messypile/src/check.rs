@@ -227,6 +227,38 @@ pub fn drop_onto(a: &Obb, b: &Obb) -> Option<f64> {
     }
 }
 
+/// The moves `t` for which `a` translated by `t · dir` intersects `b`,
+/// beyond touching: an open interval `(lo, hi)`, or `None` when no move
+/// along `dir` makes them intersect. Exact for boxes, as [`drop_onto`]:
+/// the boxes meet where the intervals of all 15 axes do. `dir` need not be
+/// unit length; the interval is bounded unless `dir` is zero (`(−∞, +∞)`
+/// when they intersect): some face normal of a box is not perpendicular
+/// to it.
+#[must_use]
+pub fn overlap_interval(a: &Obb, b: &Obb, dir: Vec3) -> Option<(f64, f64)> {
+    let (ax, n) = axes(a, b);
+    let d0 = b.center - a.center;
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for &l in &ax[..n] {
+        // Moving a by t dir changes b - a by -t dir: D(t) = D0 - t (dir · l).
+        let (d, v) = (d0.dot(l), -dir.dot(l));
+        let r = a.radius(l) + b.radius(l);
+        if v.abs() <= HORIZONTAL_AXIS_COMPONENT {
+            if d.abs() >= r {
+                return None;
+            }
+            continue;
+        }
+        let (t0, t1) = slab(d, v, r);
+        lo = lo.max(t0);
+        hi = hi.min(t1);
+        if lo >= hi {
+            return None;
+        }
+    }
+    Some((lo, hi))
+}
+
 /// One touching pair (or an item on the table) and where it touches.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Contact {

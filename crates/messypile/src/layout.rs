@@ -77,7 +77,10 @@ pub struct Config {
     /// `believable` (default [`DEFAULT_MAX_ITERATIONS`]); the layout says
     /// whether it converged within it. The vertical-force polish after
     /// convergence takes at most
-    /// [`POLISH_ROUNDS`](crate::believable::POLISH_ROUNDS) more.
+    /// [`POLISH_ROUNDS`](crate::believable::POLISH_ROUNDS) more; a layout
+    /// that reaches the bound unconverged takes
+    /// [`CLOSING_ROUNDS`](crate::believable::CLOSING_ROUNDS) more, with
+    /// small steps.
     pub max_iterations: u32,
     /// Mode `seed`: clip and weigh only the items a broad phase
     /// ([`crate::spatial`]) finds overlapping (default true). A pure

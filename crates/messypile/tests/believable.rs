@@ -167,7 +167,9 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-const BELIEVABLE_CORPUS_HASH: u64 = 0x2dee_c2cd_5b24_dbe7;
+// Session 7: the exact lift and the closing rounds changed the thick piles
+// only (every other family the same bits; was 0x2dee_c2cd_5b24_dbe7).
+const BELIEVABLE_CORPUS_HASH: u64 = 0xb048_9149_74a3_2ab8;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -340,4 +342,23 @@ fn believable_is_the_default_mode() {
     assert_eq!(a.mode, Mode::Believable);
     assert!(a.report.is_some());
     assert_eq!(a.poses().collect::<Vec<_>>(), b.poses().collect::<Vec<_>>());
+}
+
+#[test]
+fn thick_52_seed_5_is_lifted_millimetres_not_into_a_tower() {
+    // Session 6's exact pass lifted a card whose edge had entered a die's
+    // side face by 0.2 mm (separating axis nearly horizontal, so its normal
+    // opened the gap at 0.09 of the lift) straight up over the die: 34 mm,
+    // and the pile above followed — the largest lift 107 mm, the pile
+    // 188 mm high. Lifting by exactly what clears along the normal
+    // (`check::overlap_interval`): 1.15 mm, 110 mm high.
+    let items = Family::Thick.generate(52, 5);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let lift = out.report.as_ref().unwrap().max_lift;
+    assert!(lift < 0.005, "largest lift {lift} m");
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let top = messypile::check::boxes(&items, &poses).iter().map(|b| b.aabb().1.y).fold(0.0, f64::max);
+    assert!(top < 0.13, "pile top {top} m");
 }

@@ -2,7 +2,7 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use messypile::check::{drop_onto, measure, penetration, Obb};
+use messypile::check::{drop_onto, measure, overlap_interval, penetration, separation, Obb};
 use messypile::equilibrium::{equilibrium, EquilibriumParams};
 use messypile::{layout, poker_card_box, Box3, Config, Family, Item, Mode, Pose2, Pose3, Quat, Vec3};
 use proptest::prelude::*;
@@ -99,6 +99,46 @@ fn edge_to_edge_crossing_separated_only_by_a_cross_product_axis() {
     assert!(close(drop, 0.001, 1e-12), "{drop}");
     let (a, b) = crossing_bars(-0.001);
     assert!(close(penetration(&a, &b), 0.001, 1e-12), "{}", penetration(&a, &b));
+}
+
+#[test]
+fn overlap_interval_of_stacked_cubes_along_y() {
+    // Two 2 cm cubes, b's centre 1.5 cm above a's: a moving up by t meets
+    // b beyond touching for t in (−0.5 cm, 3.5 cm).
+    let a = Obb::new(&cube("a", 0.01), at(0.0, 0.01, 0.0));
+    let b = Obb::new(&cube("b", 0.01), at(0.0, 0.025, 0.0));
+    let (lo, hi) = overlap_interval(&a, &b, Vec3::Y).unwrap();
+    assert!(close(lo, -0.005, 1e-15) && close(hi, 0.035, 1e-15), "({lo}, {hi})");
+    // A direction twice as long halves the parameters.
+    let (lo2, hi2) = overlap_interval(&a, &b, Vec3::Y * 2.0).unwrap();
+    assert!(close(lo2, lo / 2.0, 1e-15) && close(hi2, hi / 2.0, 1e-15));
+}
+
+#[test]
+fn overlap_interval_never_meets_beside() {
+    // Side by side 1 mm apart; moving vertically never brings them together.
+    let a = Obb::new(&cube("a", 0.01), at(0.0, 0.01, 0.0));
+    let b = Obb::new(&cube("b", 0.01), at(0.021, 0.01, 0.0));
+    assert_eq!(overlap_interval(&a, &b, Vec3::Y), None);
+    // Touching face to face is not intersecting either.
+    let b = Obb::new(&cube("b", 0.01), at(0.02, 0.01, 0.0));
+    assert_eq!(overlap_interval(&a, &b, Vec3::Y), None);
+}
+
+#[test]
+fn overlap_interval_along_the_overlap_and_across_it() {
+    // Overlapping by 1 mm in x: moving along z (parallel to the faces that
+    // overlap) separates them only once they have slid past each other, a
+    // whole cube (2 cm) either way; moving along x, out by 1 mm or through
+    // by 3.9 cm.
+    let a = Obb::new(&cube("a", 0.01), at(0.0, 0.01, 0.0));
+    let b = Obb::new(&cube("b", 0.01), at(0.019, 0.01, 0.0));
+    let (lo, hi) = overlap_interval(&a, &b, Vec3::Z).unwrap();
+    assert!(close(lo, -0.02, 1e-15) && close(hi, 0.02, 1e-15), "({lo}, {hi})");
+    let (lo, hi) = overlap_interval(&a, &b, Vec3::X).unwrap();
+    assert!(close(lo, -0.001, 1e-15) && close(hi, 0.039, 1e-15), "({lo}, {hi})");
+    // No direction: no move makes a difference.
+    assert_eq!(overlap_interval(&a, &b, Vec3::ZERO), Some((f64::NEG_INFINITY, f64::INFINITY)));
 }
 
 fn balanced(items: &[Item], poses: &[Pose3]) -> Vec<usize> {
@@ -247,6 +287,27 @@ proptest! {
             prop_assert!(p > 0.0, "sampling found a shared point but penetration is {}", p);
         }
         prop_assert_eq!(p > 0.0, clipped_edges_intersect(&a, &b), "penetration {}", p);
+    }
+
+    #[test]
+    fn moving_to_an_end_of_the_overlap_interval_touches(
+        (ia, pa) in random_box(), (ib, pb) in random_box(), dx in -1.0f64..1.0, dz in -1.0f64..1.0
+    ) {
+        let (a, b) = (Obb::new(&ia, pa), Obb::new(&ib, pb));
+        let dir = Vec3::new(dx, 1.0, dz);
+        match overlap_interval(&a, &b, dir) {
+            Some((lo, hi)) => {
+                for t in [lo, hi] {
+                    prop_assert!(t.is_finite(), "a direction with y = 1 always separates: ({}, {})", lo, hi);
+                    let moved = Obb { center: a.center + dir * t, ..a };
+                    prop_assert!(separation(&moved, &b).0.abs() < 1e-12, "separation at t = {}", t);
+                }
+                let mid = Obb { center: a.center + dir * (0.5 * (lo + hi)), ..a };
+                prop_assert!(penetration(&mid, &b) > 0.0);
+            }
+            // Never meeting: not intersecting now.
+            None => prop_assert_eq!(penetration(&a, &b), 0.0),
+        }
     }
 
     #[test]
