@@ -32,7 +32,9 @@
 //! one that lowers the energy fastest per unit of motion goes (steepest
 //! edge over a short list). A nearby LP's optimum is a warm start; when its
 //! point lies outside the new rows (a trust region shrank), the dual
-//! simplex walks back to feasibility before the primal exchanges resume.
+//! simplex walks back to feasibility before the primal exchanges resume;
+//! one that has lost its rank on the new rows is repaired first (its
+//! dependent rows swapped for rows along the free directions).
 //! Everything is sequential f64 arithmetic: the same bits on every target.
 
 use crate::simplex::{solve3, solve_lp3, Row3};
@@ -111,6 +113,14 @@ pub const REFACTOR_INTERVAL: usize = 64;
 /// the product-form updates do not drift (measured: 16 left no 100-card
 /// deal round unsolved, 64 left 8 of 24).
 pub const SAFE_REFACTOR_INTERVAL: usize = 16;
+/// Most dual exchanges a warm start's walk back to feasibility may take,
+/// per item: past that it is abandoned for the cold start, which takes
+/// fewer (a 1 000-card deal's cold round takes 7 325 exchanges; one walk
+/// back from a repaired set took 31 153). Measured (`examples/probe`,
+/// 200 items): 4 made mixed and thick piles slower (mixed seed 1 7 203 →
+/// 10 693 exchanges: their walks take ~8 per item and still beat a cold
+/// start's ~25); 16 left every walk of the 200-item piles measured whole.
+pub const RESTORE_PIVOTS_PER_ITEM: u32 = 16;
 /// Size of the anti-degeneracy shift of the right-hand sides, metres.
 pub const DEGENERACY_SHIFT_M: f64 = 1e-12;
 /// A direction's part on one item smaller than this fraction of its
@@ -288,6 +298,18 @@ struct LuBase {
     perm: Vec<usize>,
 }
 
+/// Where a square matrix is singular ([`LuBase::eliminate`]): the columns
+/// that found no pivot, and the rows (by position) left over.
+#[derive(Debug, Default)]
+struct Deficiency {
+    columns: Vec<usize>,
+    rows: Vec<usize>,
+    /// Per deficient column, a direction the pivoted rows do not see
+    /// (`a · d = 0` for each): that column's entry 1, the other deficient
+    /// columns' 0.
+    null: Vec<Vec<f64>>,
+}
+
 impl LuBase {
     /// Factorises the matrix whose row `r` has the entries `a[r]` (column,
     /// value; any order, repeats summed). Right-looking elimination in
@@ -298,6 +320,14 @@ impl LuBase {
     /// replaces took O(n²) memory (7 GB for 10 000 items) and O(n³) time.
     /// `None` when a pivot is below 1e-13 of the largest entry (singular).
     fn factor(a: Vec<Vec<(usize, f64)>>, n: usize) -> Option<Self> {
+        Self::eliminate(a, n).ok()
+    }
+
+    /// [`Self::factor`], or where the matrix is singular, which columns
+    /// found no pivot and which rows were left over (dependent on the
+    /// others): as many of one as of the other (both empty when the input
+    /// is not an `n × n` matrix).
+    fn eliminate(a: Vec<Vec<(usize, f64)>>, n: usize) -> Result<Self, Deficiency> {
         // Each row sorted by column, repeats summed, zeros dropped.
         let mut rows: Vec<Vec<(usize, f64)>> = a
             .into_iter()
@@ -315,7 +345,7 @@ impl LuBase {
             })
             .collect();
         if rows.len() != n || rows.iter().any(|r| r.last().is_some_and(|e| e.0 >= n)) {
-            return None;
+            return Err(Deficiency::default());
         }
         let scale = rows.iter().flatten().fold(0.0f64, |m, e| m.max(e.1.abs())).max(f64::MIN_POSITIVE);
         // Rows with an entry in each column (may name rows already pivoted,
@@ -333,6 +363,8 @@ impl LuBase {
         let mut upper = Vec::with_capacity(n);
         let mut diag = Vec::with_capacity(n);
         let mut merged: Vec<(usize, f64)> = Vec::new();
+        let mut deficient: Vec<usize> = Vec::new();
+        let mut pcols: Vec<usize> = Vec::with_capacity(n);
         for k in 0..n {
             // Entries left of column k are gone from unpivoted rows, so a
             // row's entry in column k, if any, is its first.
@@ -348,10 +380,16 @@ impl LuBase {
                     best = Some((r, v));
                 }
             }
-            let (p, pv) = best?;
-            if !(pv > 1e-13 * scale) {
-                return None;
-            }
+            let Some((p, _)) = best.filter(|&(_, pv)| pv > 1e-13 * scale) else {
+                // No pivot here: the column is deficient. What is left of
+                // it in the other rows is rounding; dropped, so they can
+                // still pivot on later columns.
+                deficient.push(k);
+                for &r in &cands {
+                    rows[r].remove(0);
+                }
+                continue;
+            };
             pivoted[p] = true;
             let prow = core::mem::take(&mut rows[p]);
             let piv = prow[0].1;
@@ -387,13 +425,32 @@ impl LuBase {
                 rows[r] = merged.clone();
             }
             perm.push(p);
+            pcols.push(k);
             diag.push(piv);
             upper.push(prow[1..].to_vec());
+        }
+        if !deficient.is_empty() {
+            // Back substitution through the pivoted rows, each deficient
+            // column's variable set to 1 in turn.
+            let null = deficient
+                .iter()
+                .map(|&k0| {
+                    let mut d = vec![0.0; n];
+                    d[k0] = 1.0;
+                    for (i, &col) in pcols.iter().enumerate().rev() {
+                        let s: f64 = upper[i].iter().map(|&(c, u): &(usize, f64)| u * d[c]).sum();
+                        d[col] = -s / diag[i];
+                    }
+                    d
+                })
+                .collect();
+            let rows = (0..n).filter(|&r| !pivoted[r]).collect();
+            return Err(Deficiency { columns: deficient, rows, null });
         }
         // Row perm[k] of `P B` is at position k: its multipliers name pivot
         // columns, which are positions.
         let lower = perm.iter().map(|&r| core::mem::take(&mut mult[r])).collect();
-        Some(Self { n, lower, upper, diag, perm })
+        Ok(Self { n, lower, upper, diag, perm })
     }
 
     fn solve(&self, b: &[f64]) -> Vec<f64> {
@@ -663,8 +720,10 @@ pub struct Budget {
 /// error) are relaxed to it; from a point further out the dual simplex
 /// first walks back to feasibility (measured when it came in,
 /// `examples/probe`, exchanges over all rounds: thick 52 7 282 → 2 691, mixed 52 seed 2 1 665 → 729,
-/// mixed 200 55 902 → 22 067; fan 52 360 → 408). Falls back to the cold
-/// start when those rows are singular or the walk fails.
+/// mixed 200 55 902 → 22 067; fan 52 360 → 408). Where those rows are
+/// singular they are repaired first (basis repair: dependent rows swapped
+/// for rows along the free directions); falls back to the cold start when
+/// the repair or the walk fails.
 ///
 /// # Errors
 /// As [`solve_pile`].
@@ -722,7 +781,10 @@ pub fn solve_pile_with(
         if worst(&x) <= WARM_START_TOL_M {
             return Some((order, lu, x));
         }
-        let (active, pivots, work) = restore_feasibility(c, &perturbed, order, lu, x, budget)?;
+        // A walk back longer than a cold start would take is abandoned
+        // for it (RESTORE_PIVOTS_PER_ITEM).
+        let walk = Budget { pivots: budget.pivots.min(RESTORE_PIVOTS_PER_ITEM.saturating_mul(n as u32)), ..budget };
+        let (active, pivots, work) = restore_feasibility(c, &perturbed, order, lu, x, walk)?;
         restored = (pivots, work);
         let (order, lu, x) = active_point(c, &perturbed, &active, n)?;
         (x.iter().all(|v| v.is_finite()) && worst(&x) <= WARM_START_TOL_M).then_some((order, lu, x))
@@ -1110,11 +1172,10 @@ fn active_point(
             (order, None, x)
         }
         None => {
-            let a = w.iter().map(|&id| row_vec(&rows[id])).collect();
-            let lu = LuBase::factor(a, 3 * k)?;
+            let (w, lu) = factor_repaired(rows, w, k)?;
             let rhs: Vec<f64> = w.iter().map(|&id| rows[id].rhs).collect();
             let x = lu.solve(&rhs);
-            (w.to_vec(), Some(lu), x)
+            (w, Some(lu), x)
         }
     };
     if k == n {
@@ -1151,6 +1212,83 @@ fn active_point(
             Some((order, Some(lu), x))
         }
     }
+}
+
+/// Rounds of basis repair in [`factor_repaired`] (a replacement row can
+/// itself be dependent on the others; each round replaces what is left).
+/// Measured: the piles below needed at most two.
+const REPAIR_ROUNDS: usize = 3;
+
+/// A replacement row must move along the free direction `d` by at least
+/// this fraction of `‖a‖∞ ‖d‖∞` (dimensionless); of those, the one that
+/// moves most is taken (the best-conditioned pivot), ties to the tightest.
+/// Taking the tightest row above 1e-3 instead measured the same on most
+/// piles (`examples/probe`, 200 items, seed 1: mixed 7 008 against 7 203
+/// exchanges, thick 7 045 against 11 333; seed 3 and thick seed 2 the
+/// other way) but left a fan's restore on an ill-conditioned basis.
+const REPAIR_MIN_COEFF: f64 = 0.1;
+
+/// The LU of the active rows `w` (of items below `k`), repaired where they
+/// are singular. A nearby LP's active set, carried over to rows linearised
+/// afresh, can lose its rank (two supports of an item become parallel, a
+/// row is carried to a face pair another already holds). The elimination
+/// then reports the columns that found no pivot, a direction `d` the
+/// pivoted rows do not constrain, and the rows left over; each leftover row
+/// is dropped and a row of the pile that moves along `d` takes its place —
+/// basis repair as LP codes do it after a singular factorisation (dependent
+/// columns swapped for slacks: Bixby 1992, Koberstein 2005 §6.2), with a
+/// row of the LP for a slack since these LPs keep no slacks in the basis.
+/// The point it pins may violate rows; the dual simplex then walks back to
+/// feasibility as from any warm start the new rows cut off.
+///
+/// Before it a singular carried-over set meant a cold start (`examples/probe`
+/// with a trace of every round, seed 1: 7 of a 200-card fan's 12 rounds
+/// before its polish, a 200-item mixed pile's rounds 1 and 2 — 5 228 and
+/// 1 426 exchanges where a warm round takes tens to hundreds). A 1 000-card
+/// deal (seed 1) took 311 504 exchanges over its 18 rounds, 32 117 in one
+/// of them; with the repair (and [`RESTORE_PIVOTS_PER_ITEM`]) 41 418, and
+/// no round starts cold after the first. `None` when no repair is found
+/// within [`REPAIR_ROUNDS`].
+fn factor_repaired(rows: &[PileRow], w: &[usize], k: usize) -> Option<(Vec<usize>, LuBase)> {
+    let mut set = w.to_vec();
+    for _ in 0..=REPAIR_ROUNDS {
+        let a = set.iter().map(|&id| row_vec(&rows[id])).collect();
+        let d = match LuBase::eliminate(a, 3 * k) {
+            Ok(lu) => return Some((set, lu)),
+            Err(d) => d,
+        };
+        if d.columns.is_empty() || d.columns.len() != d.rows.len() {
+            return None;
+        }
+        let mut used = vec![false; rows.len()];
+        for &id in &set {
+            used[id] = true;
+        }
+        let mut dropped = vec![false; set.len()];
+        for &p in &d.rows {
+            dropped[p] = true;
+        }
+        let mut next: Vec<usize> = set.iter().zip(&dropped).filter(|(_, &x)| !x).map(|(&id, _)| id).collect();
+        for null in &d.null {
+            let dmax = null.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let mut best: Option<(usize, f64)> = None;
+            for (id, r) in rows.iter().enumerate() {
+                if used[id] || r.up >= k {
+                    continue;
+                }
+                let amax = r.g_up.iter().chain(&r.g_down).fold(0.0f64, |m, v| m.max(v.abs()));
+                let q = row_dot(r, null).abs() / (amax * dmax).max(f64::MIN_POSITIVE);
+                if q >= REPAIR_MIN_COEFF && best.is_none_or(|(b, bq)| q > bq || (q == bq && r.rhs > rows[b].rhs)) {
+                    best = Some((id, q));
+                }
+            }
+            let (id, _) = best?;
+            used[id] = true;
+            next.push(id);
+        }
+        set = next;
+    }
+    None
 }
 
 /// The start matrix of the active rows `order` (its LU if given), with
@@ -1384,6 +1522,47 @@ mod tests {
             assert!(row_dot(r, &flat) >= r.rhs - FEASIBILITY_TOL_M - 2.0 * DEGENERACY_SHIFT_M, "{r:?}");
         }
         assert!(warm.active.iter().all(|&(_, l)| l >= -1e-12), "{:?}", warm.active);
+    }
+
+    #[test]
+    fn elimination_of_a_singular_matrix_names_the_deficient_column_and_a_null_direction() {
+        // Rows 0 and 1 are parallel: column 1 finds no pivot once column 0
+        // has taken row 1 (the larger), and row 0 is left over.
+        let a = vec![vec![(0, 1.0), (1, 1.0)], vec![(0, 2.0), (1, 2.0)], vec![(2, 1.0)]];
+        let Err(d) = LuBase::eliminate(a.clone(), 3) else { panic!("singular, yet factorised") };
+        assert_eq!((d.columns.as_slice(), d.rows.as_slice()), ([1usize].as_slice(), [0usize].as_slice()));
+        let null = &d.null[0];
+        assert_eq!(null[1], 1.0);
+        for row in &a {
+            let ad: f64 = row.iter().map(|&(c, v)| v * null[c]).sum();
+            assert!(ad.abs() < 1e-15, "{row:?} · {null:?} = {ad}");
+        }
+        // A regular matrix factorises as before.
+        assert!(LuBase::eliminate(vec![vec![(0, 1.0)], vec![(1, 1.0)], vec![(2, 1.0)]], 3).is_ok());
+    }
+
+    #[test]
+    fn a_singular_warm_start_is_repaired_not_dropped() {
+        // Items 0 and 1 on three table corners each; item 2 on one corner
+        // and both bounds of its x slope, which are parallel: singular. The
+        // repair keeps the independent rows, drops the leftover and adds a
+        // row that pins the free direction; the solve from it reaches the
+        // cold start's optimum.
+        let (c, rows) = staircase(1.0);
+        let warm = [0, 1, 2, 8, 9, 10, 20, 28, 29];
+        assert!(LuBase::factor(warm.iter().map(|&id| row_vec(&rows[id])).collect(), 9).is_none());
+        let (set, _) = factor_repaired(&rows, &warm, 3).expect("repaired");
+        assert_eq!(set.len(), 9);
+        assert_eq!(set.iter().filter(|id| warm.contains(id)).count(), 8, "{set:?}");
+        assert!(LuBase::factor(set.iter().map(|&id| row_vec(&rows[id])).collect(), 9).is_some());
+        let (_, _, x) = active_point(&c, &rows, &warm, 3).expect("a repaired point");
+        assert!(x.iter().all(|v| v.is_finite()));
+        let budget = Budget { pivots: 200, work: u64::MAX };
+        let from = solve_pile_from(&c, &rows, Some(&warm), budget).unwrap();
+        let cold = solve_pile_from(&c, &rows, None, budget).unwrap();
+        assert!(from.optimal && cold.optimal, "{from:?} {cold:?}");
+        let energy = |s: &PileSolution| -> f64 { s.x.iter().zip(&c).map(|(x, c)| dot3(*x, *c)).sum() };
+        assert!((energy(&from) - energy(&cold)).abs() < 1e-9, "{} vs {}", energy(&from), energy(&cold));
     }
 
     #[test]
