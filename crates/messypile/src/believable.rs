@@ -1073,8 +1073,8 @@ pub fn layout_believable_from(
         None => state_of(&th, &forces, &rows, &kinds),
     };
     let mut poses: Vec<Pose3> = items.iter().zip(&th).map(|(it, &t)| pose_of(it, t)).collect();
-    report.max_lift = lift_clear(items, &mut poses);
-    report.max_settle = settle_down(items, &mut poses);
+    report.max_lift = lift_clear(items, &mut poses, config.spatial_index);
+    report.max_settle = settle_down(items, &mut poses, config.spatial_index);
     // Forces per item, from the last round's multipliers.
     let mut per: Vec<Vec<ContactForce>> = vec![Vec::new(); n];
     let mut held = vec![false; n];
@@ -1254,8 +1254,16 @@ pub const LIFT_ROUNDS: usize = 32;
 /// by its exact drop distance ([`crate::check::drop_onto`] against every
 /// box below, and the table), so nothing is left floating. Moving down, it
 /// touches first and intersects nothing. Returns the largest move.
-fn settle_down(items: &[Item], poses: &mut [Pose3]) -> f64 {
+fn settle_down(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
     let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
+    let mut aabbs: Vec<(Vec3, Vec3)> = boxes.iter().map(Obb::aabb).collect();
+    // Boxes only move down here, so their bounds in the table plane stay
+    // as they are: one grid serves every pass. (The drop is a minimum over
+    // the boxes, whatever order they are visited in: with the index or
+    // without it, the same bits; tested.)
+    let flat: Vec<Bounds2> = aabbs.iter().map(|(lo, hi)| (Vec2::new(lo.x, lo.z), Vec2::new(hi.x, hi.z))).collect();
+    let grid = indexed.then(|| Grid::new(&flat));
+    let mut near: Vec<usize> = Vec::new();
     let mut largest = 0.0f64;
     // An earlier item can come to rest on a later one beside it (they touch
     // without overlapping in the table plane); when that later one settles,
@@ -1267,32 +1275,45 @@ fn settle_down(items: &[Item], poses: &mut [Pose3]) -> f64 {
             if drop <= SETTLE_TOLERANCE_M {
                 continue;
             }
-            let (lo_j, hi_j) = boxes[j].aabb();
+            let (lo_j, hi_j) = aabbs[j];
             // Most recent first: what j rests on is usually just below it
             // in the order, and once the drop is within the tolerance j
             // stays. A box whose top is `gap` below j's bottom stops it no
             // sooner than `gap`. (The minimum is the same in any order.)
-            for (i, bi) in boxes.iter().enumerate().rev() {
+            near.clear();
+            match &grid {
+                Some(g) => {
+                    g.later(&flat, j, |i| {
+                        near.push(i);
+                        true
+                    });
+                    near.reverse();
+                    g.earlier(&flat, j, |i| {
+                        near.push(i);
+                        true
+                    });
+                }
+                None => near.extend((0..items.len()).rev().filter(|&i| i != j)),
+            }
+            for &i in &near {
                 if drop <= SETTLE_TOLERANCE_M {
                     break;
                 }
-                if i == j {
-                    continue;
-                }
-                let (lo_i, hi_i) = bi.aabb();
+                let (lo_i, hi_i) = aabbs[i];
                 if lo_i.x > hi_j.x || lo_j.x > hi_i.x || lo_i.z > hi_j.z || lo_j.z > hi_i.z || lo_i.y > hi_j.y {
                     continue;
                 }
                 if lo_j.y - hi_i.y >= drop {
                     continue;
                 }
-                if let Some(t) = crate::check::drop_onto(&boxes[j], bi) {
+                if let Some(t) = crate::check::drop_onto(&boxes[j], &boxes[i]) {
                     drop = drop.min(t);
                 }
             }
             if drop > SETTLE_TOLERANCE_M {
                 poses[j].position.y -= drop;
                 boxes[j] = Obb::new(&items[j], poses[j]);
+                aabbs[j] = boxes[j].aabb();
                 largest = largest.max(drop);
                 moved = true;
             }
@@ -1324,9 +1345,14 @@ pub const SETTLE_TOLERANCE_M: f64 = 1e-7;
 /// alignment bound, so it went straight up over the die — 34 mm — and the
 /// pile above it followed: 13 cm of lifts, 41 of 52 items out of
 /// equilibrium after the settling pass.
-fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
+fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
     let mut max_lift = 0.0f64;
     let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
+    // Lifting translates a box and never turns it, so its extents in the
+    // table plane are fixed: a grid with cells as large as the largest
+    // extent holds each finished box in at most 2 × 2 cells.
+    let mut placed = indexed.then(|| Placed::new(&boxes));
+    let mut near: Vec<usize> = Vec::new();
     for j in 0..items.len() {
         let n = poses[j].up();
         let mut total = 0.0;
@@ -1338,7 +1364,8 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
             let start = poses[j].position;
             let mut moved = 0.0;
             for _round in 0..LIFT_ROUNDS {
-                match clearing_step(&boxes, j, dir) {
+                candidates(placed.as_mut(), &boxes[j], j, &mut near);
+                match clearing_step(&boxes, j, &near, dir) {
                     Some(0.0) => {
                         clear = true;
                         break;
@@ -1365,8 +1392,9 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
             // lowers it exactly onto the first thing below.
             let mut top = 0.0f64;
             let (lo_j, hi_j) = boxes[j].aabb();
-            for bi in &boxes[..j] {
-                let (lo_i, hi_i) = bi.aabb();
+            candidates(placed.as_mut(), &boxes[j], j, &mut near);
+            for &i in &near {
+                let (lo_i, hi_i) = boxes[i].aabb();
                 if lo_i.x <= hi_j.x && lo_j.x <= hi_i.x && lo_i.z <= hi_j.z && lo_j.z <= hi_i.z {
                     top = top.max(hi_i.y);
                 }
@@ -1376,15 +1404,91 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3]) -> f64 {
             boxes[j] = Obb::new(&items[j], poses[j]);
             total += d;
         }
+        if let Some(p) = placed.as_mut() {
+            p.insert(j, &boxes[j]);
+        }
         max_lift = max_lift.max(total);
     }
     max_lift
 }
 
+/// The boxes the exact lift has finished, by cell of a uniform grid in the
+/// table plane (cells at least as large as any box's extent, so a box lies
+/// in at most 2 × 2 of them). A sorted map, not a hash map: nothing may
+/// depend on a hash order. Without it every item was tested against every
+/// earlier one — a 10 000-item scatter spent 72 % of its layout there.
+struct Placed {
+    cell: f64,
+    cells: std::collections::BTreeMap<(i64, i64), Vec<usize>>,
+    /// The last query that returned each box (so each comes once).
+    seen: Vec<usize>,
+    query: usize,
+}
+
+impl Placed {
+    fn new(boxes: &[Obb]) -> Self {
+        let cell = boxes
+            .iter()
+            .map(Obb::aabb)
+            .fold(0.0f64, |m, (lo, hi)| m.max(hi.x - lo.x).max(hi.z - lo.z))
+            .max(f64::MIN_POSITIVE);
+        Self { cell, cells: std::collections::BTreeMap::new(), seen: vec![0; boxes.len()], query: 0 }
+    }
+
+    fn span(&self, b: &Obb) -> ((i64, i64), (i64, i64)) {
+        // |coordinates| ≤ 1e7 m (validated); the casts saturate anyway.
+        let (lo, hi) = b.aabb();
+        let c = |v: f64| libm::floor(v / self.cell) as i64;
+        ((c(lo.x), c(lo.z)), (c(hi.x), c(hi.z)))
+    }
+
+    fn insert(&mut self, i: usize, b: &Obb) {
+        let ((x0, z0), (x1, z1)) = self.span(b);
+        for cx in x0..=x1 {
+            for cz in z0..=z1 {
+                self.cells.entry((cx, cz)).or_default().push(i);
+            }
+        }
+    }
+}
+
+/// The earlier boxes that can overlap `b` (box `j`) in the table plane,
+/// into `out`: every one with `placed` off, else those sharing a cell
+/// with it. The callers take a maximum over them, so their order does not
+/// matter: the same bits either way (tested).
+fn candidates(placed: Option<&mut Placed>, b: &Obb, j: usize, out: &mut Vec<usize>) {
+    out.clear();
+    let Some(p) = placed else {
+        out.extend(0..j);
+        return;
+    };
+    p.query += 1;
+    let ((x0, z0), (x1, z1)) = p.span(b);
+    // A box moved far (more cells than items placed): walk the items.
+    let cells = (x1.saturating_sub(x0) as u128 + 1) * (z1.saturating_sub(z0) as u128 + 1);
+    if cells > j as u128 {
+        out.extend(0..j);
+        return;
+    }
+    for cx in x0..=x1 {
+        for cz in z0..=z1 {
+            if let Some(list) = p.cells.get(&(cx, cz)) {
+                for &i in list {
+                    if p.seen[i] != p.query {
+                        p.seen[i] = p.query;
+                        out.push(i);
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// How far box `j` must move along `dir` to clear the table and every
-/// earlier box it intersects now (0 when it intersects none); `None` when
-/// moving along `dir` cannot clear one of them.
-fn clearing_step(boxes: &[Obb], j: usize, dir: Vec3) -> Option<f64> {
+/// earlier box (of `near`, the candidates) it intersects now (0 when it
+/// intersects none); `None` when moving along `dir` cannot clear one of
+/// them.
+fn clearing_step(boxes: &[Obb], j: usize, near: &[usize], dir: Vec3) -> Option<f64> {
     let mut need = 0.0f64;
     let low = boxes[j].lowest();
     if low < 0.0 {
@@ -1394,7 +1498,8 @@ fn clearing_step(boxes: &[Obb], j: usize, dir: Vec3) -> Option<f64> {
         need = -low / dir.y;
     }
     let (lo_j, hi_j) = boxes[j].aabb();
-    for bi in &boxes[..j] {
+    for &i in near {
+        let bi = &boxes[i];
         let (lo_i, hi_i) = bi.aabb();
         if lo_i.x > hi_j.x
             || lo_j.x > hi_i.x

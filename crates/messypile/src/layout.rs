@@ -82,7 +82,8 @@ pub struct Config {
     /// [`CLOSING_ROUNDS`](crate::believable::CLOSING_ROUNDS) more, with
     /// small steps.
     pub max_iterations: u32,
-    /// Mode `seed`: clip and weigh only the items a broad phase
+    /// Clip and weigh (mode `seed`), lift and settle (mode `believable`'s
+    /// exact passes) only against the items a broad phase
     /// ([`crate::spatial`]) finds overlapping (default true). A pure
     /// optimisation: the layout is bit-identical with it off (tested).
     pub spatial_index: bool,

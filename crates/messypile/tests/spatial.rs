@@ -1,5 +1,7 @@
-//! The broad phase is a pure optimisation: mode `seed` gives bit-identical
-//! layouts with the spatial index on and off, on every family.
+//! The broad phase is a pure optimisation: both modes give bit-identical
+//! layouts with the spatial index on and off, on every family (mode
+//! `seed`: its clipping and centres of mass; mode `believable`: its exact
+//! lift and settling passes).
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -22,8 +24,12 @@ fn bits(out: &Layout) -> Vec<u64> {
 }
 
 fn same_with_and_without(items: Vec<Item>, what: &str) {
-    let on = layout(items.clone(), &Config { spatial_index: true, ..Config::with_mode(Mode::Seed) }).unwrap();
-    let off = layout(items, &Config { spatial_index: false, ..Config::with_mode(Mode::Seed) }).unwrap();
+    same_with_and_without_in(items, what, Mode::Seed);
+}
+
+fn same_with_and_without_in(items: Vec<Item>, what: &str, mode: Mode) {
+    let on = layout(items.clone(), &Config { spatial_index: true, ..Config::with_mode(mode) }).unwrap();
+    let off = layout(items, &Config { spatial_index: false, ..Config::with_mode(mode) }).unwrap();
     assert_eq!(bits(&on), bits(&off), "{what}: the index changed the layout");
     let searches = |l: &Layout| l.items.iter().map(|r| r.search).collect::<Vec<_>>();
     assert_eq!(searches(&on), searches(&off), "{what}: the index changed a support search");
@@ -52,4 +58,17 @@ fn spatial_index_is_bit_identical_on_a_long_spread_and_far_apart_items() {
         })
         .collect();
     same_with_and_without(far, "touching and far");
+}
+
+#[test]
+fn spatial_index_is_bit_identical_in_mode_believable() {
+    // The thick and mixed piles are the ones the exact lift and the
+    // settling pass move (millimetres on thick piles); the scatter of 300
+    // has many far-apart groups.
+    for family in Family::ALL {
+        for (n, seed) in [(10, 2), (52, 3), (52, 5)] {
+            same_with_and_without_in(family.generate(n, seed), &format!("{family} {n} seed {seed}"), Mode::Believable);
+        }
+    }
+    same_with_and_without_in(Family::Scatter.generate(300, 1), "scatter 300", Mode::Believable);
 }
