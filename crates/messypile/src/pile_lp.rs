@@ -766,7 +766,12 @@ pub fn solve_pile_with(
     // Exchanges and work spent restoring a warm start's feasibility.
     let mut restored = (0u32, 0u64);
     let warm = start.filter(|w| !w.is_empty() && w.iter().all(|&id| id < rows.len())).and_then(|w| {
-        let (order, lu, x) = active_point(c, &perturbed, w, n)?;
+        // The carried-over set is repaired where the new rows make it
+        // singular; a set the walk below reaches singular is not (the walk
+        // has gone astray there, and the cold start was measured to do
+        // better: an aligned stack of 1 000, 364 exchanges in all against
+        // 1 995 when the walk went on from a repaired set).
+        let (order, lu, x) = active_point(c, &perturbed, w, n, true)?;
         // A point the other rows (nearly) accept is a warm start as it is:
         // the active set of a nearby LP puts it within rounding of
         // feasible. A far-off one means the rows changed (a trust region
@@ -786,7 +791,7 @@ pub fn solve_pile_with(
         let walk = Budget { pivots: budget.pivots.min(RESTORE_PIVOTS_PER_ITEM.saturating_mul(n as u32)), ..budget };
         let (active, pivots, work) = restore_feasibility(c, &perturbed, order, lu, x, walk)?;
         restored = (pivots, work);
-        let (order, lu, x) = active_point(c, &perturbed, &active, n)?;
+        let (order, lu, x) = active_point(c, &perturbed, &active, n, false)?;
         (x.iter().all(|v| v.is_finite()) && worst(&x) <= WARM_START_TOL_M).then_some((order, lu, x))
     });
     let mut dense = None;
@@ -1151,13 +1156,16 @@ fn exchange(
 /// each other); the items `k..` are then placed as the cold start places
 /// them, each on its own rows with everything below it fixed, and their
 /// rows join the set (a warm start for a pile that grew: the previous
-/// layout's optimum for its items, the new ones on top). `None` when the
-/// rows are singular or a new item's own rows do not pin it.
+/// layout's optimum for its items, the new ones on top). With `repair`,
+/// rows `w` that are singular are repaired ([`factor_repaired`]; the set
+/// returned then differs from `w`). `None` when the rows are singular (and
+/// not repaired) or a new item's own rows do not pin it.
 fn active_point(
     c: &[[f64; 3]],
     rows: &[PileRow],
     w: &[usize],
     n: usize,
+    repair: bool,
 ) -> Option<(Vec<usize>, Option<LuBase>, Vec<f64>)> {
     let k = w.len() / 3;
     if w.len() % 3 != 0 || k > n || w.iter().any(|&id| rows[id].up >= k) {
@@ -1172,7 +1180,11 @@ fn active_point(
             (order, None, x)
         }
         None => {
-            let (w, lu) = factor_repaired(rows, w, k)?;
+            let (w, lu) = if repair {
+                factor_repaired(rows, w, k)?
+            } else {
+                (w.to_vec(), LuBase::factor(w.iter().map(|&id| row_vec(&rows[id])).collect(), 3 * k)?)
+            };
             let rhs: Vec<f64> = w.iter().map(|&id| rows[id].rhs).collect();
             let x = lu.solve(&rhs);
             (w, Some(lu), x)
@@ -1223,9 +1235,12 @@ const REPAIR_ROUNDS: usize = 3;
 /// this fraction of `‖a‖∞ ‖d‖∞` (dimensionless); of those, the one that
 /// moves most is taken (the best-conditioned pivot), ties to the tightest.
 /// Taking the tightest row above 1e-3 instead measured the same on most
-/// piles (`examples/probe`, 200 items, seed 1: mixed 7 008 against 7 203
+/// piles (`examples/probe`, 200 items, seed 1, when the walk's own
+/// refactorisations were repaired too: mixed 7 008 against 7 203
 /// exchanges, thick 7 045 against 11 333; seed 3 and thick seed 2 the
-/// other way) but left a fan's restore on an ill-conditioned basis.
+/// other way) but left a fan's walk on an ill-conditioned basis; the row
+/// nearest the current point (least `|rhs|`) made a mixed pile's walk
+/// fail.
 const REPAIR_MIN_COEFF: f64 = 0.1;
 
 /// The LU of the active rows `w` (of items below `k`), repaired where they
@@ -1392,7 +1407,7 @@ fn restore_feasibility(
         pivots += 1;
         if upd.len() >= REFACTOR_INTERVAL {
             // Afresh, at the exact point of the new active set.
-            let (order, lu, exact) = active_point(c, rows, &active, n)?;
+            let (order, lu, exact) = active_point(c, rows, &active, n, false)?;
             (active, base) = start_base(rows, order, lu, n)?;
             x = exact;
             upd = Updates::new();
@@ -1507,11 +1522,11 @@ mod tests {
         assert!(warm.optimal && cold.optimal, "{warm:?} {cold:?}");
         // The walk itself: from the old active set to one whose point every
         // row accepts.
-        let (order, lu, x) = active_point(&c, &narrow, &ids, 3).unwrap();
+        let (order, lu, x) = active_point(&c, &narrow, &ids, 3, false).unwrap();
         assert!(narrow.iter().any(|r| row_dot(r, &x) < r.rhs - WARM_START_TOL_M));
         let (active, exchanges, _) = restore_feasibility(&c, &narrow, order, lu, x, budget).unwrap();
         assert!(exchanges >= 1);
-        let (_, _, back) = active_point(&c, &narrow, &active, 3).unwrap();
+        let (_, _, back) = active_point(&c, &narrow, &active, 3, false).unwrap();
         for r in &narrow {
             assert!(row_dot(r, &back) >= r.rhs - 1e-12, "{r:?}");
         }
@@ -1555,7 +1570,8 @@ mod tests {
         assert_eq!(set.len(), 9);
         assert_eq!(set.iter().filter(|id| warm.contains(id)).count(), 8, "{set:?}");
         assert!(LuBase::factor(set.iter().map(|&id| row_vec(&rows[id])).collect(), 9).is_some());
-        let (_, _, x) = active_point(&c, &rows, &warm, 3).expect("a repaired point");
+        assert!(active_point(&c, &rows, &warm, 3, false).is_none());
+        let (_, _, x) = active_point(&c, &rows, &warm, 3, true).expect("a repaired point");
         assert!(x.iter().all(|v| v.is_finite()));
         let budget = Budget { pivots: 200, work: u64::MAX };
         let from = solve_pile_from(&c, &rows, Some(&warm), budget).unwrap();
