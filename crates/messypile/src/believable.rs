@@ -114,7 +114,7 @@ use crate::layout::{pose_on_plane, Config};
 use crate::mass::SeedMassParams;
 use crate::pile_lp::{solve_pile_with, Budget, PileRow};
 use crate::polygon::{convex_hull_indices, ConvexPolygon};
-use crate::spatial::{Bounds2, Grid};
+use crate::spatial::{Bounds2, Grid, GrowingGrid};
 
 /// Items no thicker than this fraction of their smaller horizontal size
 /// are thin (dimensionless): the vertical-force polish linearises their
@@ -1300,7 +1300,7 @@ fn settle_down(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
                     break;
                 }
                 let (lo_i, hi_i) = aabbs[i];
-                if lo_i.x > hi_j.x || lo_j.x > hi_i.x || lo_i.z > hi_j.z || lo_j.z > hi_i.z || lo_i.y > hi_j.y {
+                if !overlap_xz(aabbs[i], aabbs[j]) || lo_i.y > hi_j.y {
                     continue;
                 }
                 if lo_j.y - hi_i.y >= drop {
@@ -1348,11 +1348,21 @@ pub const SETTLE_TOLERANCE_M: f64 = 1e-7;
 fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
     let mut max_lift = 0.0f64;
     let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
+    let mut aabbs: Vec<(Vec3, Vec3)> = boxes.iter().map(Obb::aabb).collect();
+    let flat = |(lo, hi): (Vec3, Vec3)| (lo.xz(), hi.xz());
     // Lifting translates a box and never turns it, so its extents in the
-    // table plane are fixed: a grid with cells as large as the largest
-    // extent holds each finished box in at most 2 × 2 cells.
-    let mut placed = indexed.then(|| Placed::new(&boxes));
+    // table plane are those it starts with: the finished boxes join a grid
+    // sized by them. (The callers below take a maximum over the candidates,
+    // whatever their order: the same bits with the index or without; tested.)
+    let mut grid = indexed.then(|| GrowingGrid::new(&aabbs.iter().copied().map(flat).collect::<Vec<_>>()));
     let mut near: Vec<usize> = Vec::new();
+    let candidates = |grid: &mut Option<GrowingGrid>, b: (Vec3, Vec3), j: usize, out: &mut Vec<usize>| match grid {
+        Some(g) => g.near(&flat(b), out),
+        None => {
+            out.clear();
+            out.extend(0..j);
+        }
+    };
     for j in 0..items.len() {
         let n = poses[j].up();
         let mut total = 0.0;
@@ -1364,8 +1374,8 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
             let start = poses[j].position;
             let mut moved = 0.0;
             for _round in 0..LIFT_ROUNDS {
-                candidates(placed.as_mut(), &boxes[j], j, &mut near);
-                match clearing_step(&boxes, j, &near, dir) {
+                candidates(&mut grid, aabbs[j], j, &mut near);
+                match clearing_step(&boxes, &aabbs, j, &near, dir) {
                     Some(0.0) => {
                         clear = true;
                         break;
@@ -1376,6 +1386,7 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
                         poses[j].position += dir * d;
                         moved += d;
                         boxes[j] = Obb::new(&items[j], poses[j]);
+                        aabbs[j] = boxes[j].aabb();
                     }
                     None => break,
                 }
@@ -1386,109 +1397,42 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
             }
             poses[j].position = start;
             boxes[j] = Obb::new(&items[j], poses[j]);
+            aabbs[j] = boxes[j].aabb();
         }
         if !clear {
             // Straight up above everything it meets; the settling pass
             // lowers it exactly onto the first thing below.
             let mut top = 0.0f64;
-            let (lo_j, hi_j) = boxes[j].aabb();
-            candidates(placed.as_mut(), &boxes[j], j, &mut near);
+            candidates(&mut grid, aabbs[j], j, &mut near);
             for &i in &near {
-                let (lo_i, hi_i) = boxes[i].aabb();
-                if lo_i.x <= hi_j.x && lo_j.x <= hi_i.x && lo_i.z <= hi_j.z && lo_j.z <= hi_i.z {
-                    top = top.max(hi_i.y);
+                if overlap_xz(aabbs[i], aabbs[j]) {
+                    top = top.max(aabbs[i].1.y);
                 }
             }
             let d = (top - boxes[j].lowest()).max(0.0) * (1.0 + 1e-9) + 1e-12;
             poses[j].position.y += d;
             boxes[j] = Obb::new(&items[j], poses[j]);
+            aabbs[j] = boxes[j].aabb();
             total += d;
         }
-        if let Some(p) = placed.as_mut() {
-            p.insert(j, &boxes[j]);
+        if let Some(g) = grid.as_mut() {
+            g.insert(j, &flat(aabbs[j]));
         }
         max_lift = max_lift.max(total);
     }
     max_lift
 }
 
-/// The boxes the exact lift has finished, by cell of a uniform grid in the
-/// table plane (cells at least as large as any box's extent, so a box lies
-/// in at most 2 × 2 of them). A sorted map, not a hash map: nothing may
-/// depend on a hash order. Without it every item was tested against every
-/// earlier one — a 10 000-item scatter spent 72 % of its layout there.
-struct Placed {
-    cell: f64,
-    cells: std::collections::BTreeMap<(i64, i64), Vec<usize>>,
-    /// The last query that returned each box (so each comes once).
-    seen: Vec<usize>,
-    query: usize,
-}
-
-impl Placed {
-    fn new(boxes: &[Obb]) -> Self {
-        let cell = boxes
-            .iter()
-            .map(Obb::aabb)
-            .fold(0.0f64, |m, (lo, hi)| m.max(hi.x - lo.x).max(hi.z - lo.z))
-            .max(f64::MIN_POSITIVE);
-        Self { cell, cells: std::collections::BTreeMap::new(), seen: vec![0; boxes.len()], query: 0 }
-    }
-
-    fn span(&self, b: &Obb) -> ((i64, i64), (i64, i64)) {
-        // |coordinates| ≤ 1e7 m (validated); the casts saturate anyway.
-        let (lo, hi) = b.aabb();
-        let c = |v: f64| libm::floor(v / self.cell) as i64;
-        ((c(lo.x), c(lo.z)), (c(hi.x), c(hi.z)))
-    }
-
-    fn insert(&mut self, i: usize, b: &Obb) {
-        let ((x0, z0), (x1, z1)) = self.span(b);
-        for cx in x0..=x1 {
-            for cz in z0..=z1 {
-                self.cells.entry((cx, cz)).or_default().push(i);
-            }
-        }
-    }
-}
-
-/// The earlier boxes that can overlap `b` (box `j`) in the table plane,
-/// into `out`: every one with `placed` off, else those sharing a cell
-/// with it. The callers take a maximum over them, so their order does not
-/// matter: the same bits either way (tested).
-fn candidates(placed: Option<&mut Placed>, b: &Obb, j: usize, out: &mut Vec<usize>) {
-    out.clear();
-    let Some(p) = placed else {
-        out.extend(0..j);
-        return;
-    };
-    p.query += 1;
-    let ((x0, z0), (x1, z1)) = p.span(b);
-    // A box moved far (more cells than items placed): walk the items.
-    let cells = (x1.saturating_sub(x0) as u128 + 1) * (z1.saturating_sub(z0) as u128 + 1);
-    if cells > j as u128 {
-        out.extend(0..j);
-        return;
-    }
-    for cx in x0..=x1 {
-        for cz in z0..=z1 {
-            if let Some(list) = p.cells.get(&(cx, cz)) {
-                for &i in list {
-                    if p.seen[i] != p.query {
-                        p.seen[i] = p.query;
-                        out.push(i);
-                    }
-                }
-            }
-        }
-    }
+/// Whether two axis-aligned bounds overlap or touch in the table plane.
+fn overlap_xz((lo_a, hi_a): (Vec3, Vec3), (lo_b, hi_b): (Vec3, Vec3)) -> bool {
+    lo_a.x <= hi_b.x && lo_b.x <= hi_a.x && lo_a.z <= hi_b.z && lo_b.z <= hi_a.z
 }
 
 /// How far box `j` must move along `dir` to clear the table and every
-/// earlier box (of `near`, the candidates) it intersects now (0 when it
-/// intersects none); `None` when moving along `dir` cannot clear one of
-/// them.
-fn clearing_step(boxes: &[Obb], j: usize, near: &[usize], dir: Vec3) -> Option<f64> {
+/// earlier box (of `near`, the candidates; `aabbs` the boxes' bounds) it
+/// intersects now (0 when it intersects none); `None` when moving along
+/// `dir` cannot clear one of them.
+fn clearing_step(boxes: &[Obb], aabbs: &[(Vec3, Vec3)], j: usize, near: &[usize], dir: Vec3) -> Option<f64> {
     let mut need = 0.0f64;
     let low = boxes[j].lowest();
     if low < 0.0 {
@@ -1497,19 +1441,13 @@ fn clearing_step(boxes: &[Obb], j: usize, near: &[usize], dir: Vec3) -> Option<f
         }
         need = -low / dir.y;
     }
-    let (lo_j, hi_j) = boxes[j].aabb();
+    let (lo_j, hi_j) = aabbs[j];
     for &i in near {
-        let bi = &boxes[i];
-        let (lo_i, hi_i) = bi.aabb();
-        if lo_i.x > hi_j.x
-            || lo_j.x > hi_i.x
-            || lo_i.z > hi_j.z
-            || lo_j.z > hi_i.z
-            || lo_i.y > hi_j.y
-            || lo_j.y > hi_i.y
-        {
+        let (lo_i, hi_i) = aabbs[i];
+        if !overlap_xz(aabbs[i], aabbs[j]) || lo_i.y > hi_j.y || lo_j.y > hi_i.y {
             continue;
         }
+        let bi = &boxes[i];
         if separation(bi, &boxes[j]).0 >= 0.0 {
             continue;
         }

@@ -104,6 +104,20 @@ fn neighbours(bounds: &[Bounds2]) -> (Vec<Vec<usize>>, Vec<Vec<usize>>) {
     (below, above)
 }
 
+/// The cells `(low corner, high corner)` that bounds `b` cover in a grid of
+/// cells `cell` wide.
+fn cell_span(cell: f64, (lo, hi): &Bounds2) -> ((i64, i64), (i64, i64)) {
+    // |coordinates| ≤ 1e7 m (validated) and cells ≥ the largest item:
+    // the cell indices are far inside i64 (the casts saturate anyway).
+    let c = |v: f64| libm::floor(v / cell) as i64;
+    ((c(lo.x), c(lo.z)), (c(hi.x), c(hi.z)))
+}
+
+/// The largest extent of any bounds (the cell size of both grids).
+fn largest_extent(bounds: impl IntoIterator<Item = Bounds2>) -> f64 {
+    bounds.into_iter().fold(0.0f64, |m, (lo, hi)| m.max(hi.x - lo.x).max(hi.z - lo.z)).max(f64::MIN_POSITIVE)
+}
+
 /// A uniform grid over the table plane whose cells are as large as the
 /// largest bounds, so each item lies in at most 2 × 2 cells: memory O(N).
 /// Its queries stream the items overlapping a given one, earlier ones most
@@ -126,7 +140,7 @@ impl Grid {
     /// The grid of `bounds` (items in index order).
     #[must_use]
     pub fn new(bounds: &[Bounds2]) -> Self {
-        let cell = bounds.iter().fold(0.0f64, |m, (lo, hi)| m.max(hi.x - lo.x).max(hi.z - lo.z)).max(f64::MIN_POSITIVE);
+        let cell = largest_extent(bounds.iter().copied());
         let mut g = Self { cell, keys: Vec::new(), start: Vec::new(), items: Vec::new() };
         let mut entries: Vec<((i64, i64), usize)> = Vec::with_capacity(4 * bounds.len());
         for (i, b) in bounds.iter().enumerate() {
@@ -154,11 +168,8 @@ impl Grid {
         Some(&self.items[self.start[k]..self.start[k + 1]])
     }
 
-    fn span(&self, (lo, hi): &Bounds2) -> ((i64, i64), (i64, i64)) {
-        // |coordinates| ≤ 1e7 m (validated) and cells ≥ the largest item:
-        // the cell indices are far inside i64 (the casts saturate anyway).
-        let c = |v: f64| libm::floor(v / self.cell) as i64;
-        ((c(lo.x), c(lo.z)), (c(hi.x), c(hi.z)))
+    fn span(&self, b: &Bounds2) -> ((i64, i64), (i64, i64)) {
+        cell_span(self.cell, b)
     }
 
     /// Calls `f(i)` for every `i < j` whose bounds overlap or touch those of
@@ -212,12 +223,105 @@ impl Grid {
     }
 }
 
+/// A grid that items join one at a time, for a pass that finishes items in
+/// order and asks, for the next one, which finished ones can overlap it
+/// (mode `believable`'s exact lift: a box's bounds are final only once it
+/// is lifted). Its cells are as large as the largest of the extents given
+/// at the start, which must bound every item's extent from then on (the
+/// lift translates boxes, it never turns them), so an item lies in at most
+/// 2 × 2 cells. A sorted map of cells, not a hash map: nothing depends on a
+/// hash order.
+#[derive(Clone, Debug)]
+pub struct GrowingGrid {
+    cell: f64,
+    cells: std::collections::BTreeMap<(i64, i64), Vec<usize>>,
+    /// The last query that returned each item (so each comes once).
+    seen: Vec<usize>,
+    query: usize,
+    joined: usize,
+}
+
+impl GrowingGrid {
+    /// An empty grid for `extents.len()` items, with cells as large as the
+    /// largest of `extents`.
+    #[must_use]
+    pub fn new(extents: &[Bounds2]) -> Self {
+        let cell = largest_extent(extents.iter().copied());
+        Self { cell, cells: std::collections::BTreeMap::new(), seen: vec![0; extents.len()], query: 0, joined: 0 }
+    }
+
+    /// Item `i` joins with bounds `b`.
+    pub fn insert(&mut self, i: usize, b: &Bounds2) {
+        let ((x0, z0), (x1, z1)) = cell_span(self.cell, b);
+        for cx in x0..=x1 {
+            for cz in z0..=z1 {
+                self.cells.entry((cx, cz)).or_default().push(i);
+            }
+        }
+        self.joined += 1;
+    }
+
+    /// The items joined so far that share a cell with bounds `b` (a
+    /// superset of those whose bounds overlap or touch `b`), into `out`, in
+    /// no particular order.
+    pub fn near(&mut self, b: &Bounds2, out: &mut Vec<usize>) {
+        out.clear();
+        self.query += 1;
+        let ((x0, z0), (x1, z1)) = cell_span(self.cell, b);
+        // Bounds far larger than the cells (not what the grid is for):
+        // every item joined, without walking empty cells.
+        let cells = (x1.saturating_sub(x0) as u128 + 1) * (z1.saturating_sub(z0) as u128 + 1);
+        if cells > self.joined as u128 {
+            out.extend(self.cells.values().flatten().copied().filter(|&i| {
+                let fresh = self.seen[i] != self.query;
+                self.seen[i] = self.query;
+                fresh
+            }));
+            return;
+        }
+        for cx in x0..=x1 {
+            for cz in z0..=z1 {
+                if let Some(list) = self.cells.get(&(cx, cz)) {
+                    for &i in list {
+                        if self.seen[i] != self.query {
+                            self.seen[i] = self.query;
+                            out.push(i);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn b(x0: f64, z0: f64, x1: f64, z1: f64) -> Bounds2 {
         (Vec2::new(x0, z0), Vec2::new(x1, z1))
+    }
+
+    #[test]
+    fn growing_grid_returns_each_joined_neighbour_once() {
+        // Cells 1 wide; item 0 spans four cells, item 1 touches it, item 2
+        // is far away, item 3 (in cell (0, 0) only) has not joined.
+        let bounds = [b(0.5, 0.5, 1.5, 1.5), b(1.5, 0.0, 2.5, 1.0), b(9.0, 9.0, 10.0, 10.0), b(0.0, 0.0, 0.9, 0.9)];
+        let mut g = GrowingGrid::new(&bounds);
+        for (i, bi) in bounds.iter().enumerate().take(3) {
+            g.insert(i, bi);
+        }
+        let mut out = Vec::new();
+        g.near(&bounds[3], &mut out);
+        out.sort_unstable();
+        assert_eq!(out, vec![0], "only item 0 shares a cell with item 3");
+        g.near(&b(1.2, 0.2, 1.8, 0.8), &mut out);
+        out.sort_unstable();
+        assert_eq!(out, vec![0, 1], "both, once each, though they share cells");
+        // Bounds spanning more cells than items joined: every item.
+        g.near(&b(-100.0, -100.0, 100.0, 100.0), &mut out);
+        out.sort_unstable();
+        assert_eq!(out, vec![0, 1, 2]);
     }
 
     #[test]
