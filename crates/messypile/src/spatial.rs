@@ -4,7 +4,9 @@
 //!
 //! The solvers use [`Grid`]: a uniform grid over axis-aligned bounds in
 //! `(x, z)` that streams one item's overlapping neighbours at a time, so
-//! memory stays O(N) however dense the pile. [`sweep_axis`] is a
+//! memory stays O(N) however dense the pile; [`GrowingGrid`] is its
+//! counterpart for a pass whose items' bounds are final one at a time
+//! (mode `believable`'s exact lift). [`sweep_axis`] is a
 //! sort-and-sweep (Baraff 1992, the one-axis form: sort by the low `x`, and
 //! for each item scan forward while the next low `x` is within its high
 //! `x`), used by [`crate::check::overlapping_pairs`], where the pairs are
