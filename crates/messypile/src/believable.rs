@@ -517,6 +517,7 @@ fn build_rows(
     rows.clear();
     kinds.clear();
     let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t, vertical)).collect();
+    let thin: Vec<bool> = items.iter().map(is_thin).collect();
     // Candidate pairs: overlapping bounds of the shadows.
     // Heights do not matter for "overlap in the table plane": the boxes'
     // bounds in x and z, streamed most recent first by a grid (memory O(N);
@@ -576,6 +577,17 @@ fn build_rows(
             // Any overlap with what is left counts, however small: a small
             // item can rest on a sliver of a larger one.
             let touched = uncovered.iter().any(|p| p.intersection(&si).is_some());
+            // Row "j's face gj on or above i's face fi at v".
+            let push_pair_row = |fi: &Face, gj: &Face, v: Vec2, rows: &mut Vec<PileRow>, kinds: &mut Vec<RowKind>| {
+                // Vertical forces only between two thin items: a row whose
+                // two ends disagree would push one item horizontally and
+                // not the other.
+                let vertical = fs[i].vertical && fs[j].vertical;
+                let (hf, gf) = fi.linear(&items[i], th[i], v, vertical, &fs[i].poses);
+                let (hg, gg) = gj.linear(item, th[j], v, vertical, &fs[j].poses);
+                rows.push(PileRow { up: j, down: Some(i), g_up: gg, g_down: gf.map(|x| -x), rhs: hf - hg });
+                kinds.push(RowKind::Pair { below: i, point: v, faces: (fi.id, gj.id) });
+            };
             if touched {
                 pair_points.clear();
                 let sides = fs[i].tilt + fs[j].tilt > SIDE_FACE_TILT_SUM;
@@ -594,14 +606,33 @@ fn build_rows(
                                 continue;
                             }
                             pair_points.push((fi.id, gj.id, v));
-                            // Vertical forces only between two thin items: a
-                            // row whose two ends disagree would push one
-                            // item horizontally and not the other.
-                            let vertical = fs[i].vertical && fs[j].vertical;
-                            let (hf, gf) = fi.linear(&items[i], th[i], v, vertical, &fs[i].poses);
-                            let (hg, gg) = gj.linear(item, th[j], v, vertical, &fs[j].poses);
-                            rows.push(PileRow { up: j, down: Some(i), g_up: gg, g_down: gf.map(|x| -x), rhs: hf - hg });
-                            kinds.push(RowKind::Pair { below: i, point: v, faces: (fi.id, gj.id) });
+                            push_pair_row(fi, gj, v, rows, kinds);
+                        }
+                    }
+                }
+                if pair_points.is_empty() && thin[i] && thin[j] {
+                    // The shadows overlap where neither the top face of i
+                    // nor the bottom face of j reaches: a corner of j over
+                    // the strip of i's upward-facing edge (a tilted card's
+                    // is ~20 µm wide), or the reverse. The top of i there is
+                    // its top plane, extended (its edge lies within
+                    // thickness × sin² tilt below it), and likewise j's
+                    // bottom: rows at the corners of the shadows' overlap.
+                    // Without them the LP pushed such a corner microns into
+                    // the edge and the exact pass lifted the card and the
+                    // pile on it a card's thickness (test
+                    // `deal_of_200_report_pile_8_rests_a_card_corner_on_a_cards_edge`;
+                    // `messypile report --piles 34 --counts 200`, items out
+                    // of equilibrium: deal 46 → 24, mixed 431 → 394, thick
+                    // 4 048 → 4 042, the rest unchanged; for a thick item
+                    // below, whose edge strip is millimetres wide, the
+                    // extended plane floats what rests there: thick piles
+                    // of 52, 42 seeds, 705 → 735).
+                    let top = fs[i].up.iter().find(|f| !f.side);
+                    let bottom = fs[j].down.iter().find(|f| f.bottom);
+                    if let (Some(fi), Some(gj), Some(cell)) = (top, bottom, si.intersection(&sj)) {
+                        for &v in cell.corners() {
+                            push_pair_row(fi, gj, v, rows, kinds);
                         }
                     }
                 }

@@ -144,10 +144,32 @@ impl ConvexPolygon {
         if !any_turn {
             return Err(PolygonError::ZeroArea);
         }
-        // Locally convex everywhere is not enough: a pentagram turns left at
-        // every corner but winds twice. The total turning of a simple convex
-        // polygon is one turn, so its edge directions are sorted by angle:
-        // count how often consecutive edges cross the +X direction.
+        Self::winding_once(corners)
+    }
+
+    /// The polygon of `corners` (3 to [`MAX_CORNERS`], finite), each a
+    /// strict left turn (`orient2d` counter-clockwise) from its
+    /// neighbours — as a clip's result is once it has dropped every other
+    /// corner ([`Clip::finish`]) — so only the winding is left to check:
+    /// the same result as [`ConvexPolygon::new`] without testing every
+    /// corner's turn a second time.
+    fn from_left_turns(corners: &[Vec2]) -> Result<Self, PolygonError> {
+        debug_assert!((3..=MAX_CORNERS).contains(&corners.len()));
+        for (index, c) in corners.iter().enumerate() {
+            if !c.is_finite() {
+                return Err(PolygonError::NonFinite { index });
+            }
+        }
+        Self::winding_once(corners)
+    }
+
+    /// The last of [`ConvexPolygon::new`]'s checks. Locally convex
+    /// everywhere is not enough: a pentagram turns left at every corner but
+    /// winds twice. The total turning of a simple convex polygon is one
+    /// turn, so its edge directions are sorted by angle: count how often
+    /// consecutive edges cross the +X direction.
+    fn winding_once(corners: &[Vec2]) -> Result<Self, PolygonError> {
+        let n = corners.len();
         let mut wraps = 0;
         for i in 0..n {
             let d0 = corners[(i + 1) % n] - corners[i];
@@ -276,9 +298,9 @@ impl ConvexPolygon {
     /// Degenerate pieces (zero area) are left out.
     pub fn difference_into(&self, other: &Self, out: &mut Vec<Self>) {
         let mut rest = Clip::from_polygon(self);
+        let mut outside = Clip::new();
         for e in other.edges() {
-            let mut outside = Clip { pts: rest.pts, len: rest.len };
-            outside.clip(HalfPlane { origin: e.origin, direction: -e.direction });
+            rest.clip_into(HalfPlane { origin: e.origin, direction: -e.direction }, &mut outside);
             if outside.len >= 3 {
                 if let Some(p) = outside.finish() {
                     out.push(p);
@@ -358,6 +380,10 @@ struct Clip {
 }
 
 impl Clip {
+    fn new() -> Self {
+        Self { pts: [Vec2::ZERO; 2 * MAX_CORNERS], len: 0 }
+    }
+
     fn from_polygon(p: &ConvexPolygon) -> Self {
         let mut pts = [Vec2::ZERO; 2 * MAX_CORNERS];
         pts[..p.len()].copy_from_slice(p.corners());
@@ -367,6 +393,31 @@ impl Clip {
     /// Keeps the part of the polygon inside `e` (distance ≤ 0). A corner on
     /// the line is kept and never duplicated by an intersection point.
     fn clip(&mut self, e: HalfPlane) {
+        let mut out = [Vec2::ZERO; 2 * MAX_CORNERS];
+        if let Some(m) = self.clip_corners(e, &mut out) {
+            // Only the corners in use (the buffer is 32 wide; copying all
+            // of it was a tenth of a believable layout's time).
+            self.pts[..m].copy_from_slice(&out[..m]);
+            self.len = m;
+        }
+    }
+
+    /// The part of the polygon inside `e`, into `out` (what `clip` leaves,
+    /// without copying the polygon first).
+    fn clip_into(&self, e: HalfPlane, out: &mut Self) {
+        match self.clip_corners(e, &mut out.pts) {
+            Some(m) => out.len = m,
+            None => {
+                out.pts[..self.len].copy_from_slice(&self.pts[..self.len]);
+                out.len = self.len;
+            }
+        }
+    }
+
+    /// The corners of the part inside `e`, into `out`, and how many; `None`
+    /// when every corner is inside (nothing to do: the seed's "clipping by
+    /// the previous edges may leave no corners outside").
+    fn clip_corners(&self, e: HalfPlane, out: &mut [Vec2; 2 * MAX_CORNERS]) -> Option<usize> {
         let n = self.len;
         let mut d = [0.0; 2 * MAX_CORNERS];
         let mut any_out = false;
@@ -374,12 +425,9 @@ impl Clip {
             *di = e.outside_distance(p);
             any_out |= *di > 0.0;
         }
-        // The seed: "clipping by the previous edges may leave no corners
-        // outside" — nothing to do.
         if !any_out {
-            return;
+            return None;
         }
-        let mut out = [Vec2::ZERO; 2 * MAX_CORNERS];
         let mut m = 0;
         for i in 0..n {
             let j = (i + 1) % n;
@@ -395,13 +443,12 @@ impl Clip {
                 m += 1;
             }
         }
-        // Only the corners in use (the buffer is 32 wide; copying all of
-        // it was a tenth of a believable layout's time).
-        self.pts[..m].copy_from_slice(&out[..m]);
-        self.len = m;
+        Some(m)
     }
 
-    fn finish(mut self) -> Option<ConvexPolygon> {
+    /// The polygon (`None` when degenerate), dropping the corners that
+    /// are not strict left turns in place.
+    fn finish(&mut self) -> Option<ConvexPolygon> {
         // Rounding in the intersection points can leave equal corners, or a
         // corner that folds back by an ulp where a clip line runs almost
         // along an edge. Drop every corner that is not a strict left turn:
@@ -428,7 +475,7 @@ impl Clip {
         if !(3..=MAX_CORNERS).contains(&m) {
             return None;
         }
-        ConvexPolygon::new(&self.pts[..m]).ok()
+        ConvexPolygon::from_left_turns(&self.pts[..m]).ok()
     }
 }
 

@@ -362,3 +362,24 @@ fn thick_52_seed_5_is_lifted_millimetres_not_into_a_tower() {
     let top = messypile::check::boxes(&items, &poses).iter().map(|b| b.aabb().1.y).fold(0.0, f64::max);
     assert!(top < 0.13, "pile top {top} m");
 }
+
+#[test]
+fn deal_of_200_report_pile_8_rests_a_card_corner_on_a_cards_edge() {
+    // `messypile report`'s deal of 200 with k = 8 (seed (1 + k) × 0x9E3779B9
+    // + 200): card 163's corner came to rest over the ~20 µm
+    // strip where card 162's upward-facing edge shows (both tilted 3.7°),
+    // which neither card's top or bottom face covers, so the pair had no
+    // rows; the LP left the corner 4.8 µm into 162's edge, the exact pass
+    // lifted card 163 by 0.30 mm along its normal and the 36 cards above it
+    // with it: 30 cards out of equilibrium. Thin pairs whose shadows
+    // overlap outside their faces now get rows on the extended planes.
+    let items = Family::Deal.generate(200, 9 * 0x9E37_79B9 + 200);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let lift = out.report.as_ref().unwrap().max_lift;
+    assert!(lift < 1e-6, "largest lift {lift} m");
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    assert!(e.not_in_equilibrium.len() < 10, "out of equilibrium: {:?}", e.not_in_equilibrium);
+}
