@@ -26,7 +26,10 @@
 //! stops at the first row that becomes active, and that row enters. Each
 //! such exchange is a rank-one change of the active matrix, kept as a
 //! Sherman–Morrison–Woodbury correction of `B₀` (a k × k capacitance matrix
-//! after k exchanges), so a pivot costs O(N·k), not O(N³). Dantzig's rule
+//! after k exchanges), so a pivot costs O(N·k), not O(N³); a small LP
+//! (at most [`DENSE_MAX_VARIABLES`]) keeps the inverse itself instead,
+//! updated in place by each exchange (O(N²), and a step direction is one
+//! of its columns). Dantzig's rule
 //! is used until a run of degenerate pivots, then Bland's rule, which
 //! cannot cycle. Among the first few candidates to release (top-down), the
 //! one that lowers the energy fastest per unit of motion goes (steepest
@@ -503,11 +506,13 @@ impl LuBase {
     }
 }
 
-/// The start matrix: block-triangular (cold start) or dense (warm start).
+/// The start matrix: block-triangular (cold start), a sparse LU (warm
+/// start), or for a small LP its explicit inverse.
 #[derive(Clone)]
 enum Base<'a> {
     Tri(TriBase<'a>),
     Lu(LuBase),
+    Dense(DenseInverse),
 }
 
 impl Base<'_> {
@@ -515,16 +520,21 @@ impl Base<'_> {
         match self {
             Self::Tri(t) => 3 * t.inv.len(),
             Self::Lu(d) => d.n,
+            Self::Dense(d) => d.n,
         }
     }
 
     /// `B₀⁻¹ e_p`.
     fn solve_unit(&self, p: usize) -> Vec<f64> {
+        if let Self::Dense(d) = self {
+            return d.column(p).to_vec();
+        }
         let mut e = vec![0.0; self.n3()];
         e[p] = 1.0;
         match self {
             Self::Tri(t) => t.solve_from(&e, p / 3),
             Self::Lu(d) => d.solve(&e),
+            Self::Dense(d) => d.solve(&e),
         }
     }
 
@@ -532,14 +542,119 @@ impl Base<'_> {
         match self {
             Self::Tri(t) => t.solve_t(c),
             Self::Lu(d) => d.solve_t(c),
+            Self::Dense(d) => d.solve_t(c),
         }
     }
 
     fn replace_own(&mut self, p: usize, s: usize) -> bool {
         match self {
             Self::Tri(t) => t.replace_own(p, s),
-            Self::Lu(_) => false,
+            Self::Lu(_) | Self::Dense(_) => false,
         }
+    }
+}
+
+/// LPs of at most this many variables (3 per item: 64 items) keep the
+/// active matrix's inverse explicitly (`DenseInverse`): an exchange then
+/// costs O(n²) in all, where the Woodbury correction costs O(n·k) per solve
+/// after k exchanges, and a step direction, one of which is solved per
+/// candidate priced, is a column read. Measured (instructions, callgrind,
+/// `examples/probe FAMILY N 1`, against the correction alone): at 52 items
+/// deal −15 %, mixed −18 %, fan −5 %, thick −3 %, stack +2 %, scatter 0;
+/// at 100 items, with the bound raised to 320, deal +7 %, mixed −4 %, fan
+/// +3 %.
+pub const DENSE_MAX_VARIABLES: usize = 192;
+
+/// The explicit inverse of the active matrix, by columns, updated in place
+/// by each exchange (the product form of the inverse, Dantzig &
+/// Orchard-Hays 1954, kept as one matrix).
+#[derive(Clone)]
+struct DenseInverse {
+    n: usize,
+    /// Column `p` of `B⁻¹` at `cols[p n .. (p + 1) n]`.
+    cols: Vec<f64>,
+    /// The last exchange's position, `w = aᵀ B⁻¹` and `α` (for the forces'
+    /// update, [`DenseInverse::update_forces`]).
+    last: Option<(usize, Vec<f64>, f64)>,
+}
+
+impl DenseInverse {
+    fn of(base: &Base<'_>) -> Self {
+        let n = base.n3();
+        let mut cols = Vec::with_capacity(n * n);
+        for p in 0..n {
+            cols.extend(base.solve_unit(p));
+        }
+        Self { n, cols, last: None }
+    }
+
+    /// `B⁻¹ e_p`.
+    fn column(&self, p: usize) -> &[f64] {
+        &self.cols[p * self.n..(p + 1) * self.n]
+    }
+
+    /// `B⁻¹ r`.
+    fn solve(&self, r: &[f64]) -> Vec<f64> {
+        let mut y = vec![0.0; self.n];
+        for (p, &rp) in r.iter().enumerate() {
+            if rp != 0.0 {
+                for (yi, ci) in y.iter_mut().zip(self.column(p)) {
+                    *yi += ci * rp;
+                }
+            }
+        }
+        y
+    }
+
+    /// `B⁻ᵀ c`.
+    fn solve_t(&self, c: &[f64]) -> Vec<f64> {
+        (0..self.n).map(|p| self.column(p).iter().zip(c).map(|(a, b)| a * b).sum()).collect()
+    }
+
+    /// The row at position `p` of `B` becomes `a` (sparse): with
+    /// `w = aᵀ B⁻¹` and `α = w_p`, `B'⁻¹ = B⁻¹ − B⁻¹e_p (w − e_p)ᵀ / α`.
+    /// False, and nothing changes, when `α` is (nearly) 0: the new matrix is
+    /// singular (the same test as the Woodbury correction's).
+    fn replace_row(&mut self, p: usize, a: &[(usize, f64)]) -> bool {
+        let n = self.n;
+        let w: Vec<f64> = (0..n).map(|q| a.iter().map(|&(i, v)| v * self.cols[q * n + i]).sum()).collect();
+        let alpha = w[p];
+        if !(alpha.abs() > 1e-13) || !alpha.is_finite() {
+            return false;
+        }
+        let d: Vec<f64> = self.column(p).to_vec();
+        for (q, &wq) in w.iter().enumerate() {
+            let col = &mut self.cols[q * n..(q + 1) * n];
+            if q == p {
+                for (ci, di) in col.iter_mut().zip(&d) {
+                    *ci = di / alpha;
+                }
+            } else if wq != 0.0 {
+                let f = wq / alpha;
+                for (ci, di) in col.iter_mut().zip(&d) {
+                    *ci -= di * f;
+                }
+            }
+        }
+        self.last = Some((p, w, alpha));
+        true
+    }
+
+    /// The forces `λ = B⁻ᵀ c` after the last exchange, from those before
+    /// it: `λ' = λ − λ_p (w − e_p) / α` (O(n) where solving afresh is
+    /// O(n²)).
+    fn update_forces(&self, mut lam: Vec<f64>) -> Vec<f64> {
+        if let Some((p, w, alpha)) = &self.last {
+            let f = lam[*p] / alpha;
+            for (q, (l, wq)) in lam.iter_mut().zip(w).enumerate() {
+                if q == *p {
+                    *l = f;
+                } else {
+                    *l -= f * wq;
+                }
+            }
+        }
+        lam
     }
 }
 
@@ -819,6 +934,9 @@ pub fn solve_pile_with(
             None => return Err(PileLpError::Start(0)),
         },
     };
+    // Exchanges since the explicit inverse was made (it drifts like the
+    // Woodbury correction, and is made afresh as often).
+    let mut dense_age = 0usize;
     let cvec: Vec<f64> = c.iter().flatten().copied().collect();
     let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
     let mut active = w0;
@@ -867,7 +985,8 @@ pub fn solve_pile_with(
     let n3 = 3 * n as u64;
     let mut work = restored.1;
     while pivots < budget.pivots && work < budget.work {
-        if upd.len() >= refactor_at {
+        if upd.len().max(dense_age) >= refactor_at {
+            dense_age = 0;
             // Each item back to exactly three rows of its own? Then the
             // active matrix is block-triangular again: O(N), not O(N³).
             if let Some((tri, order)) = TriBase::from_active(rows, &active, n) {
@@ -1108,19 +1227,27 @@ pub fn solve_pile_with(
             }
         }
         // Row s takes position p.
-        if !exchange(rows, &mut base, &mut upd, &mut active, &mut in_active, p, s, z) {
+        if !exchange(rows, &mut base, &mut upd, &mut active, &mut in_active, (p, s), z, true) {
             break;
         }
         pivots += 1;
+        if matches!(base, Base::Dense(_)) {
+            dense_age += 1;
+        }
         degenerate = if t <= tie { degenerate + 1 } else { 0 };
-        lam = upd.apply_t(base.solve_t(&cvec));
+        lam = match &base {
+            Base::Dense(inv) => inv.update_forces(lam),
+            _ => upd.apply_t(base.solve_t(&cvec)),
+        };
     }
     let xs = (0..n).map(|j| [x[3 * j], x[3 * j + 1], x[3 * j + 2]]).collect();
     Ok(PileSolution { x: xs, active: active.into_iter().zip(lam).collect(), pivots, optimal })
 }
 
 /// Row `s` takes the place of the active row at position `p` (`z` is
-/// `B₀⁻¹ e_p`). When an item only swaps one of its own supports for another
+/// `B₀⁻¹ e_p`). With `densify`, a small LP's first exchange that is not an
+/// item's own swap turns the start matrix into its explicit inverse
+/// ([`DENSE_MAX_VARIABLES`]). When an item only swaps one of its own supports for another
 /// and no correction is pending, the start matrix stays block-triangular:
 /// it is updated in place (O(1)) instead of growing the correction. False
 /// when the correction would be (near) singular; nothing changes then.
@@ -1131,12 +1258,21 @@ fn exchange(
     upd: &mut Updates,
     active: &mut [usize],
     in_active: &mut [bool],
-    p: usize,
-    s: usize,
+    (p, s): (usize, usize),
     z: Vec<f64>,
+    densify: bool,
 ) -> bool {
-    let swapped = upd.len() == 0 && rows[s].up == rows[active[p]].up && base.replace_own(p, s);
-    if !swapped {
+    let own = upd.len() == 0 && rows[s].up == rows[active[p]].up && base.replace_own(p, s);
+    if !own && densify && upd.len() == 0 && !matches!(base, Base::Dense(_)) && base.n3() <= DENSE_MAX_VARIABLES {
+        // The first exchange the start matrix cannot take in place.
+        *base = Base::Dense(DenseInverse::of(base));
+    }
+    if own {
+    } else if let Base::Dense(inv) = base {
+        if !inv.replace_row(p, &row_vec(&rows[s])) {
+            return false;
+        }
+    } else {
         let mut v = row_vec(&rows[s]);
         v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
         if !upd.push(base, p, v, z) {
@@ -1401,7 +1537,7 @@ fn restore_feasibility(
         for (xi, di) in x.iter_mut().zip(&d) {
             *xi += t * di;
         }
-        if !exchange(rows, &mut base, &mut upd, &mut active, &mut in_active, p, r, z) {
+        if !exchange(rows, &mut base, &mut upd, &mut active, &mut in_active, (p, r), z, false) {
             return None;
         }
         pivots += 1;
