@@ -1676,6 +1676,40 @@ mod tests {
     }
 
     #[test]
+    fn an_exchange_on_the_explicit_inverse_matches_a_fresh_factorisation() {
+        // The cold start's rows of the staircase, as an explicit inverse;
+        // item 1's first row then swapped for its first pair row (on item
+        // 0): the updated inverse and forces against those of the new set
+        // factorised afresh. A row already in the set makes the matrix
+        // singular: refused, nothing changed.
+        let (c, rows) = staircase(1.0);
+        let (tri, _) = cold_start(&c, &rows).unwrap();
+        let mut set = tri.w0.clone();
+        let base = Base::Tri(tri);
+        let cvec: Vec<f64> = c.iter().flatten().copied().collect();
+        let mut inv = DenseInverse::of(&base);
+        let lam = inv.solve_t(&cvec);
+        let before = inv.cols.clone();
+        assert!(!inv.replace_row(3, &row_vec(&rows[set[4]])), "a duplicated row must be refused");
+        assert_eq!(inv.cols, before);
+        let (p, s) = (3, 12);
+        assert_eq!((rows[set[p]].up, rows[s].up, rows[s].down), (1, 1, Some(0)));
+        assert!(inv.replace_row(p, &row_vec(&rows[s])));
+        set[p] = s;
+        let fresh = LuBase::factor(set.iter().map(|&id| row_vec(&rows[id])).collect(), 9).expect("regular");
+        for q in 0..9 {
+            let mut e = vec![0.0; 9];
+            e[q] = 1.0;
+            for (a, b) in inv.column(q).iter().zip(fresh.solve(&e)) {
+                assert!((a - b).abs() < 1e-12, "column {q}: {a} vs {b}");
+            }
+        }
+        for (a, b) in inv.update_forces(lam).iter().zip(fresh.solve_t(&cvec)) {
+            assert!((a - b).abs() < 1e-12, "force {a} vs {b}");
+        }
+    }
+
+    #[test]
     fn elimination_of_a_singular_matrix_names_the_deficient_column_and_a_null_direction() {
         // Rows 0 and 1 are parallel: column 1 finds no pivot once column 0
         // has taken row 1 (the larger), and row 0 is left over.
