@@ -1245,12 +1245,14 @@ pub fn solve_pile_with(
 }
 
 /// Row `s` takes the place of the active row at position `p` (`z` is
-/// `B₀⁻¹ e_p`). With `densify`, a small LP's first exchange that is not an
-/// item's own swap turns the start matrix into its explicit inverse
-/// ([`DENSE_MAX_VARIABLES`]). When an item only swaps one of its own supports for another
-/// and no correction is pending, the start matrix stays block-triangular:
-/// it is updated in place (O(1)) instead of growing the correction. False
-/// when the correction would be (near) singular; nothing changes then.
+/// `B₀⁻¹ e_p`). When an item only swaps one of its own supports for
+/// another and no correction is pending, the start matrix stays
+/// block-triangular: it is updated in place (O(1)) instead of growing the
+/// correction. With `densify`, a small LP's first exchange that is not
+/// such a swap turns the start matrix into its explicit inverse
+/// ([`DENSE_MAX_VARIABLES`]), which every later exchange updates. False
+/// when the update would be (near) singular; the active set is then
+/// unchanged.
 #[allow(clippy::too_many_arguments)]
 fn exchange(
     rows: &[PileRow],
@@ -1263,19 +1265,20 @@ fn exchange(
     densify: bool,
 ) -> bool {
     let own = upd.len() == 0 && rows[s].up == rows[active[p]].up && base.replace_own(p, s);
-    if !own && densify && upd.len() == 0 && !matches!(base, Base::Dense(_)) && base.n3() <= DENSE_MAX_VARIABLES {
-        // The first exchange the start matrix cannot take in place.
-        *base = Base::Dense(DenseInverse::of(base));
-    }
-    if own {
-    } else if let Base::Dense(inv) = base {
-        if !inv.replace_row(p, &row_vec(&rows[s])) {
-            return false;
+    if !own {
+        if densify && upd.len() == 0 && !matches!(base, Base::Dense(_)) && base.n3() <= DENSE_MAX_VARIABLES {
+            // The first exchange the start matrix cannot take in place.
+            *base = Base::Dense(DenseInverse::of(base));
         }
-    } else {
-        let mut v = row_vec(&rows[s]);
-        v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
-        if !upd.push(base, p, v, z) {
+        let taken = match base {
+            Base::Dense(inv) => inv.replace_row(p, &row_vec(&rows[s])),
+            _ => {
+                let mut v = row_vec(&rows[s]);
+                v.extend(row_vec(&rows[active[p]]).into_iter().map(|(i, a)| (i, -a)));
+                upd.push(base, p, v, z)
+            }
+        };
+        if !taken {
             return false;
         }
     }
