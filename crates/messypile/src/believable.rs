@@ -517,7 +517,6 @@ fn build_rows(
     rows.clear();
     kinds.clear();
     let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t, vertical)).collect();
-    let thin: Vec<bool> = items.iter().map(is_thin).collect();
     // Candidate pairs: overlapping bounds of the shadows.
     // Heights do not matter for "overlap in the table plane": the boxes'
     // bounds in x and z, streamed most recent first by a grid (memory O(N);
@@ -610,7 +609,7 @@ fn build_rows(
                         }
                     }
                 }
-                if pair_points.is_empty() && thin[i] && thin[j] {
+                if pair_points.is_empty() && is_thin(&items[i]) && is_thin(item) {
                     // The shadows overlap where neither the top face of i
                     // nor the bottom face of j reaches: a corner of j over
                     // the strip of i's upward-facing edge (a tilted card's

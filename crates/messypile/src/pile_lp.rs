@@ -526,15 +526,15 @@ impl Base<'_> {
 
     /// `B₀⁻¹ e_p`.
     fn solve_unit(&self, p: usize) -> Vec<f64> {
-        if let Self::Dense(d) = self {
-            return d.column(p).to_vec();
-        }
-        let mut e = vec![0.0; self.n3()];
-        e[p] = 1.0;
+        let unit = || {
+            let mut e = vec![0.0; self.n3()];
+            e[p] = 1.0;
+            e
+        };
         match self {
-            Self::Tri(t) => t.solve_from(&e, p / 3),
-            Self::Lu(d) => d.solve(&e),
-            Self::Dense(d) => d.solve(&e),
+            Self::Tri(t) => t.solve_from(&unit(), p / 3),
+            Self::Lu(d) => d.solve(&unit()),
+            Self::Dense(d) => d.column(p).to_vec(),
         }
     }
 
@@ -591,19 +591,6 @@ impl DenseInverse {
     /// `B⁻¹ e_p`.
     fn column(&self, p: usize) -> &[f64] {
         &self.cols[p * self.n..(p + 1) * self.n]
-    }
-
-    /// `B⁻¹ r`.
-    fn solve(&self, r: &[f64]) -> Vec<f64> {
-        let mut y = vec![0.0; self.n];
-        for (p, &rp) in r.iter().enumerate() {
-            if rp != 0.0 {
-                for (yi, ci) in y.iter_mut().zip(self.column(p)) {
-                    *yi += ci * rp;
-                }
-            }
-        }
-        y
     }
 
     /// `B⁻ᵀ c`.
