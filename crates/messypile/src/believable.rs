@@ -71,9 +71,10 @@
 //! the plane phase does) left 0 of the 200-card deals' items out but 278
 //! of the fans'; no rule measured was best on both.
 //!
-//! The SLP's merit (potential energy plus a penalty on exact penetration)
-//! also weighs overlaps that are new at a candidate: pairs the LP had no
-//! rows for, whose later item the step put under the earlier one (they do
+//! The SLP's merit (potential energy, and a penalty on exact penetration
+//! where any is left; see Restoration below) also weighs overlaps that are
+//! new at a candidate: pairs the LP had no rows for, whose later item the
+//! step put under the earlier one (they do
 //! not intersect, so the exact penetration does not see it; see
 //! `new_overlap_penalty`); a candidate rejected for such overlaps alone
 //! shrinks only the trust regions of the items in them. Measured, items out
@@ -83,6 +84,28 @@
 //! seeds) 17 → 45 of 6 800 (112 when such a rejection shrank every trust
 //! region, as any other does: one pile whose first steps made a new
 //! overlap went 0 → 96 items out, crawling on with all its regions small).
+//!
+//! **Restoration.** Every candidate of the frictionless SLP is first
+//! lifted, item by item in placement order, straight up by exactly what
+//! clears it of the table and the earlier items (the exact pass's
+//! separating-axis interval, [`crate::check::overlap_interval`], along +Y;
+//! only the height `e` changes, so the 2D pose stays). The linearisation's
+//! error then shows as height, not as intersection: the candidate is judged
+//! by its potential energy alone, against a current state that is itself
+//! restored, and taken as restored, so every round starts from a pile that
+//! intersects nothing (a feasible SLP). The penalty merit it replaces
+//! weighed a micrometre of penetration like 0.1 mm of height, so a long
+//! step whose tilted faces dipped into their neighbours was rejected, every
+//! trust region shrank fourfold, and the items still tipping ended held by
+//! their bounds. Measured (the exact-cone check, items out of equilibrium
+//! and not reported past friction, on the report's seeds): thick piles of
+//! 52 (42 piles) 550 → 421, items held by a bound 664 → 296, piles
+//! converged 11 → 26; thick 100 (10 piles) 428 → 315; mixed 200 (6 piles)
+//! 97 → 63; deals of 52 (42) 2 → 0, of 100 (10) 1 → 0; mixed 52 3 → 1;
+//! fans of 52, 100 and 200 unchanged. Thick piles of 52, seed 1: 26 → 12
+//! rounds, 37 % fewer instructions; deals, fans and scatters of 52 cost 2–7 %
+//! more (callgrind). The polish keeps the penalty merit (it accepts every
+//! solved round anyway, and a vertical lift would undo its small steps).
 //!
 //! An SLP that reaches its round bound unconverged takes two closing
 //! rounds with tiny trust regions ([`CLOSING_ROUNDS`]), so the contacts of
@@ -978,8 +1001,16 @@ pub fn layout_believable_from(
         // (Not for a last step, below [`CONVERGED_STEP`]: nothing can newly
         // overlap within it, and no round follows.)
         let last = iter > 0 && round.optimal && biggest < CONVERGED_STEP;
+        // Restoration (module doc): the candidate is judged, and taken,
+        // as the nearest pile above it that intersects nothing.
+        // It intersects nothing then, so its merit is its energy.
         involved.clear();
-        let cand_base = merit(items, &cand);
+        let cand_base = if vertical {
+            merit(items, &cand)
+        } else {
+            restore(items, &mut cand, config.spatial_index);
+            energy(items, &cand)
+        };
         let cand_merit = if last {
             cand_base
         } else {
@@ -1103,7 +1134,7 @@ pub fn layout_believable_from(
         None => state_of(&th, &forces, &rows, &kinds),
     };
     let mut poses: Vec<Pose3> = items.iter().zip(&th).map(|(it, &t)| pose_of(it, t)).collect();
-    report.max_lift = lift_clear(items, &mut poses, config.spatial_index);
+    report.max_lift = lift_clear(items, &mut poses, config.spatial_index, true);
     report.max_settle = settle_down(items, &mut poses, config.spatial_index);
     // Forces per item, from the last round's multipliers.
     let mut per: Vec<Vec<ContactForce>> = vec![Vec::new(); n];
@@ -1187,6 +1218,24 @@ fn merit(items: &[Item], th: &[Theta]) -> f64 {
             it.mass * (p.transform_point(it.bbox.center()).y + PENETRATION_PENALTY * (im.penetration + im.below_table))
         })
         .sum()
+}
+
+/// The potential energy of a state: Σ mass × height of the centre of mass
+/// (the merit of a state that intersects nothing).
+fn energy(items: &[Item], th: &[Theta]) -> f64 {
+    items.iter().zip(th).map(|(it, &t)| it.mass * pose_of(it, t).transform_point(it.bbox.center()).y).sum()
+}
+
+/// Restoration (module doc): lifts each item of `th`, in placement order,
+/// straight up by what clears it of the table and the earlier items, by
+/// raising its height `e` (the 2D pose and the slopes stay).
+fn restore(items: &[Item], th: &mut [Theta], indexed: bool) {
+    let mut poses: Vec<Pose3> = items.iter().zip(th.iter()).map(|(it, &t)| pose_of(it, t)).collect();
+    let before: Vec<f64> = poses.iter().map(|p| p.position.y).collect();
+    lift_clear(items, &mut poses, indexed, false);
+    for ((t, p), y) in th.iter_mut().zip(&poses).zip(before) {
+        t[2] += p.position.y - y;
+    }
 }
 
 /// Where a round's rows come from.
@@ -1375,7 +1424,7 @@ pub const SETTLE_TOLERANCE_M: f64 = 1e-7;
 /// alignment bound, so it went straight up over the die — 34 mm — and the
 /// pile above it followed: 13 cm of lifts, 41 of 52 items out of
 /// equilibrium after the settling pass.
-fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
+fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool, along_normal: bool) -> f64 {
     let mut max_lift = 0.0f64;
     let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
     let mut aabbs: Vec<(Vec3, Vec3)> = boxes.iter().map(Obb::aabb).collect();
@@ -1400,7 +1449,8 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
         // (it runs parallel to a face it overlaps); above the highest box
         // it meets as the last resort.
         let mut clear = false;
-        for dir in [n, Vec3::Y] {
+        let dirs = [n, Vec3::Y];
+        for &dir in &dirs[usize::from(!along_normal)..] {
             let start = poses[j].position;
             let mut moved = 0.0;
             for _round in 0..LIFT_ROUNDS {
