@@ -85,27 +85,38 @@
 //! region, as any other does: one pile whose first steps made a new
 //! overlap went 0 → 96 items out, crawling on with all its regions small).
 //!
-//! **Restoration.** Every candidate of the frictionless SLP is first
-//! lifted, item by item in placement order, straight up by exactly what
-//! clears it of the table and the earlier items (the exact pass's
-//! separating-axis interval, [`crate::check::overlap_interval`], along +Y;
-//! only the height `e` changes, so the 2D pose stays). The linearisation's
-//! error then shows as height, not as intersection: the candidate is judged
-//! by its potential energy alone, against a current state that is itself
-//! restored, and taken as restored, so every round starts from a pile that
-//! intersects nothing (a feasible SLP). The penalty merit it replaces
-//! weighed a micrometre of penetration like 0.1 mm of height, so a long
-//! step whose tilted faces dipped into their neighbours was rejected, every
-//! trust region shrank fourfold, and the items still tipping ended held by
-//! their bounds. Measured (the exact-cone check, items out of equilibrium
-//! and not reported past friction, on the report's seeds): thick piles of
-//! 52 (42 piles) 550 → 421, items held by a bound 664 → 296, piles
-//! converged 11 → 26; thick 100 (10 piles) 428 → 315; mixed 200 (6 piles)
-//! 97 → 63; deals of 52 (42) 2 → 0, of 100 (10) 1 → 0; mixed 52 3 → 1;
-//! fans of 52, 100 and 200 unchanged. Thick piles of 52, seed 1: 26 → 12
-//! rounds, 37 % fewer instructions; deals, fans and scatters of 52 cost 2–7 %
-//! more (callgrind). The polish keeps the penalty merit (it accepts every
-//! solved round anyway, and a vertical lift would undo its small steps).
+//! **Restoration.** Every candidate (of the frictionless SLP and of the
+//! polish) is first lifted, item by item in placement order, straight up
+//! by exactly what clears it of the table and the earlier items (the exact
+//! pass's separating-axis interval, [`crate::check::overlap_interval`],
+//! along +Y; only the height `e` changes, so the 2D pose stays). The
+//! linearisation's error then shows as height, not as intersection: the
+//! candidate is judged by its potential energy alone, against a current
+//! state that is itself restored, and taken as restored, so every round
+//! starts from a pile that intersects nothing (a feasible SLP). The penalty
+//! merit it replaces weighed a micrometre of penetration like 0.1 mm of
+//! height, so a long step whose tilted faces dipped into their neighbours
+//! was rejected, every trust region shrank fourfold, and the items still
+//! tipping ended held by their bounds. Measured (the exact-cone check,
+//! items out of equilibrium and not reported past friction, on the
+//! report's seeds), restoring the SLP's candidates: thick piles of 52 (42
+//! piles) 550 → 421, items held by a bound 664 → 296, piles converged
+//! 11 → 26; thick 100 (10 piles) 428 → 315; mixed 200 (6 piles) 97 → 63;
+//! deals of 52 (42) 2 → 0, of 100 (10) 1 → 0; mixed 52 3 → 1; fans of 52,
+//! 100 and 200 unchanged. Thick 52, seed 1: 26 → 12 rounds, 37 % fewer
+//! instructions; deals, fans and scatters of 52 cost 2–7 % more
+//! (callgrind). Restoring the polish's candidates too (it accepts every
+//! solved round, so a polished state could keep an intersection for the
+//! exact pass to lift: the report's thick pile k = 18 of 52, a die lifted
+//! 7 mm and 18 items out, 5 with it): thick 52 421 → 408, fans of 200
+//! 102 → 103. Not fixed: a step that slides an item partly under an
+//! earlier one without intersecting it (restoration only clears), whose
+//! rows at the restored pose then demand it climb out, so no later
+//! candidate lowers the energy (thick 52, k = 3: a die left 14 mm over the
+//! die the LP says holds it, 38 items out). Lifting such items above too
+//! was worse (thick 52 421 → 507: each costs a climb and rejects the
+//! step); penalising their rows at the candidate by their height, 408 →
+//! 391 at 52 but 315 → 341 on thick piles of 100 (neither kept).
 //!
 //! An SLP that reaches its round bound unconverged takes two closing
 //! rounds with tiny trust regions ([`CLOSING_ROUNDS`]), so the contacts of
@@ -1002,15 +1013,11 @@ pub fn layout_believable_from(
         // overlap within it, and no round follows.)
         let last = iter > 0 && round.optimal && biggest < CONVERGED_STEP;
         // Restoration (module doc): the candidate is judged, and taken,
-        // as the nearest pile above it that intersects nothing.
-        // It intersects nothing then, so its merit is its energy.
+        // as the nearest pile above it that intersects nothing, so its
+        // merit is its energy.
         involved.clear();
-        let cand_base = if vertical {
-            merit(items, &cand)
-        } else {
-            restore(items, &mut cand, config.spatial_index);
-            energy(items, &cand)
-        };
+        restore(items, &mut cand, config.spatial_index);
+        let cand_base = energy(items, &cand);
         let cand_merit = if last {
             cand_base
         } else {

@@ -171,7 +171,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0x875f_e05c_c9c2_a839;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x8dcf_22c1_eeea_9cc7;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -384,4 +384,25 @@ fn deal_of_200_report_pile_8_rests_a_card_corner_on_a_cards_edge() {
     assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
     let e = equilibrium(&items, &poses, EquilibriumParams::default());
     assert!(e.not_in_equilibrium.len() < 10, "out of equilibrium: {:?}", e.not_in_equilibrium);
+}
+
+#[test]
+fn thick_52_report_pile_18_polish_leaves_nothing_for_the_exact_pass() {
+    // `messypile report`'s thick pile of 52 with k = 18: the polish accepts
+    // every solved round, and before its candidates were restored (lifted
+    // clear, as the plane phase's are) its state kept a die 7 mm inside
+    // another; the exact pass lifted it, and the cards above it with it,
+    // off the contacts the LP had found: 18 items out of equilibrium.
+    let items = Family::Thick.generate(52, 19 * 0x9E37_79B9 + 52);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let report = out.report.as_ref().unwrap();
+    assert!(report.max_lift < 1e-6, "largest lift {} m", report.max_lift);
+    assert!(report.max_settle < 1e-6, "largest settle {} m", report.max_settle);
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    let not_past: Vec<usize> =
+        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
+    assert!(not_past.len() <= 8, "out of equilibrium, not past friction: {not_past:?}");
 }
