@@ -118,6 +118,20 @@
 //! step); penalising their rows at the candidate by their height, 408 →
 //! 391 at 52 but 315 → 341 on thick piles of 100 (neither kept).
 //!
+//! **Restart.** What restoration does not fix leaves the SLP's state away
+//! from the pile the exact passes return: an item the exact pass must lift,
+//! or one hanging over what its LP said held it, which the settling pass
+//! lowers (the report's thick pile k = 3 of 52: dice 14 mm over their
+//! supports, settled by up to 51 mm, and 39 items out of equilibrium). Its
+//! forces are then not the returned pile's. A layout whose exact passes
+//! move an item by more than [`RESTART_TOLERANCE_M`] is run once more,
+//! starting from its state restored and settled (every item where it rests,
+//! as a previous layout's state would start it, without warm rows;
+//! [`BelievableReport::restarted`]). Measured as above: thick piles of 52
+//! (42 piles) 408 → 352, k = 3 39 → 6; thick 100 (10 piles) 315 → 256; no
+//! pile of the deal, scatter, stack or fan families of 52 (seeds 1–3)
+//! restarts, nor any pile of the determinism corpus.
+//!
 //! An SLP that reaches its round bound unconverged takes two closing
 //! rounds with tiny trust regions ([`CLOSING_ROUNDS`]), so the contacts of
 //! the state it returns are the geometry's, not a long step's
@@ -238,6 +252,11 @@ pub struct BelievableReport {
     /// to rest, so they are not in static equilibrium even in its model
     /// (0 when every item is held by contacts alone).
     pub unsettled: u32,
+    /// Whether the layout was run once more from where the exact passes
+    /// left its first SLP (a lift or a settle past
+    /// [`RESTART_TOLERANCE_M`]; module doc, Restart). `iterations` and
+    /// `pivots` count both runs; the other fields describe the second.
+    pub restarted: bool,
     /// Items whose poses and supports were taken from a previous layout of
     /// the same pile ([`layout_believable_from`]; 0 from scratch).
     pub reused: usize,
@@ -905,6 +924,17 @@ pub fn layout_believable_from(
     config: &Config,
     start: Option<&PileState>,
 ) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
+    run(items, config, start, true)
+}
+
+/// [`layout_believable_from`]; `may_restart`: whether a pile that the exact
+/// passes had to move may be laid out once more from there (module doc).
+fn run(
+    items: &[Item],
+    config: &Config,
+    start: Option<&PileState>,
+    may_restart: bool,
+) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
     let n = items.len();
     let mut th: Vec<Theta> = vec![[0.0; 3]; n];
     // The shared items start where they were, on the rows that held them;
@@ -1143,6 +1173,25 @@ pub fn layout_believable_from(
     let mut poses: Vec<Pose3> = items.iter().zip(&th).map(|(it, &t)| pose_of(it, t)).collect();
     report.max_lift = lift_clear(items, &mut poses, config.spatial_index, true);
     report.max_settle = settle_down(items, &mut poses, config.spatial_index);
+    if may_restart && report.max_lift.max(report.max_settle) > RESTART_TOLERANCE_M {
+        // The SLP ended where the exact passes had to move items, so its
+        // forces are not those of the pile returned (module doc, Restart):
+        // once more, from its state restored and settled (both straight up
+        // or down, so the 2D poses stay).
+        restore(items, &mut th, config.spatial_index);
+        let mut settled: Vec<Pose3> = items.iter().zip(&th).map(|(it, &t)| pose_of(it, t)).collect();
+        settle_down(items, &mut settled, config.spatial_index);
+        for ((t, it), p) in th.iter_mut().zip(items).zip(&settled) {
+            t[2] += p.position.y - pose_of(it, *t).position.y;
+        }
+        let from = PileState { items: items.to_vec(), th, active: Vec::new() };
+        let (poses, forces, mut again, state) = run(items, config, Some(&from), false);
+        again.reused = report.reused;
+        again.iterations += report.iterations;
+        again.pivots += report.pivots;
+        again.restarted = true;
+        return (poses, forces, again, state);
+    }
     // Forces per item, from the last round's multipliers.
     let mut per: Vec<Vec<ContactForce>> = vec![Vec::new(); n];
     let mut held = vec![false; n];
@@ -1171,6 +1220,12 @@ pub fn layout_believable_from(
     }
     (poses, per, report, state)
 }
+
+/// A layout whose exact passes lift or lower an item by more than this
+/// many metres (the base length, [`crate::tolerance::LINEAR_SLOP_M`]: what
+/// "floating" and "penetrating" mean) is run once more from there
+/// (module doc, Restart).
+pub const RESTART_TOLERANCE_M: f64 = crate::tolerance::LINEAR_SLOP_M;
 
 /// Rounds an SLP that reaches [`Config::max_iterations`](crate::Config)
 /// without converging takes after it, with every slope's trust region at

@@ -406,3 +406,26 @@ fn thick_52_report_pile_18_polish_leaves_nothing_for_the_exact_pass() {
         e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
     assert!(not_past.len() <= 8, "out of equilibrium, not past friction: {not_past:?}");
 }
+
+#[test]
+fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
+    // `messypile report`'s thick pile of 52 with k = 3: a step slid a card
+    // partly under an earlier item without intersecting it, its rows then
+    // demanded it climb out, and every later candidate was rejected; the
+    // SLP ended with dice over the dice its LP said held them (one 14 mm),
+    // the settling pass lowered them by up to 51 mm, and 39 items were out
+    // of equilibrium and not past friction. Run once more from there, the
+    // pile's contacts are its own: 6.
+    let items = Family::Thick.generate(52, 4 * 0x9E37_79B9 + 52);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let report = out.report.as_ref().unwrap();
+    assert!(report.restarted, "{report:?}");
+    assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    let not_past: Vec<usize> =
+        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
+    assert!(not_past.len() <= 10, "out of equilibrium, not past friction: {not_past:?}");
+}
