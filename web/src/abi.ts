@@ -18,7 +18,7 @@ export const MEASURE_STRIDE = 4;
 /** f64s of the check summary. */
 export const SUMMARY_LEN = 8;
 /** f64s of the layout report. */
-export const REPORT_LEN = 11;
+export const REPORT_LEN = 12;
 /** f64s of the arrangement parameters. */
 export const PARAMS_LEN = 16;
 

@@ -133,6 +133,11 @@ export interface LayoutReport {
   unsettled: number;
   /** Items started from the previous layout ({@link LayoutOptions.reuse}). */
   reused: number;
+  /**
+   * Mode believable: the layout ran once more from where its exact passes
+   * left the first run (they had moved an item by more than 1 µm).
+   */
+  restarted: boolean;
 }
 
 /** The result of {@link layoutPile}. */
@@ -494,6 +499,7 @@ export class Messypile {
       pastFriction: r[8]!,
       unsettled: r[9]!,
       reused: r[10]!,
+      restarted: r[11] === 1,
     };
     return { poses, items: details, contacts, report };
   }

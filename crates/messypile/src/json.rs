@@ -440,7 +440,8 @@ pub fn write_layout(pile: &Pile, layout: &Layout) -> String {
 /// ```json
 /// "report": { "iterations": 3, "converged": true, "optimal": true,
 ///             "pivots": 145, "rows": 2226, "max_lift_m": 8.6e-11,
-///             "max_settle_m": 0, "unsettled": 0, "past_friction": ["QS"] }
+///             "max_settle_m": 0, "unsettled": 0, "restarted": false,
+///             "past_friction": ["QS"] }
 /// ```
 ///
 /// (the fields of [`crate::believable::BelievableReport`], lengths in metres, and the
@@ -463,7 +464,7 @@ pub fn write_layout_with(pile: &Pile, layout: &Layout, contacts: bool) -> String
         num(&mut out, r.max_lift);
         out.push_str(",\"max_settle_m\":");
         num(&mut out, r.max_settle);
-        let _ = write!(out, ",\"unsettled\":{},\"past_friction\":[", r.unsettled);
+        let _ = write!(out, ",\"unsettled\":{},\"restarted\":{},\"past_friction\":[", r.unsettled, r.restarted);
         for (k, &i) in layout.past_friction.iter().enumerate() {
             if k > 0 {
                 out.push(',');
