@@ -118,6 +118,19 @@
 //! step); penalising their rows at the candidate by their height, 408 →
 //! 391 at 52 but 315 → 341 on thick piles of 100 (neither kept).
 //!
+//! **Held items.** A rejected candidate shrinks every trust region
+//! fourfold, so an item still tipping can end a stall held by its slope
+//! bounds, its region shrunk by other items' rejected steps: the SLP would
+//! stop there (two rounds without a measurable gain) and report it
+//! `unsettled`. At such a stop, the held items' regions go back to
+//! [`INITIAL_TRUST_REGION`] and the rounds go on (within
+//! [`Config::max_iterations`](crate::Config)). Measured as for
+//! restoration above (with the restart below in place), items out of
+//! equilibrium and not past friction: thick piles of 10 (42 piles) 14 → 10,
+//! of 52 (42) 352 → 306; mixed piles of 200 (the report's 34) 406 → 355
+//! (11 piles changed, 10 of them for the better); thick 100 (10 piles),
+//! mixed 52 and 100, deals of 52 and 200, fans of 52 and 200 unchanged.
+//!
 //! **Restart.** What restoration does not fix leaves the SLP's state away
 //! from the pile the exact passes return: an item the exact pass must lift,
 //! or one hanging over what its LP said held it, which the settling pass
@@ -1117,6 +1130,26 @@ fn run(
                 // The polish's rows have other gradients.
                 next = NextRows::Build;
                 continue;
+            }
+            // A stall, or a step below the tolerance, while items still
+            // lean on their trust bounds is not rest: their regions, shrunk
+            // by rejections of other items' steps, go back to the initial
+            // one and the SLP goes on (module doc, Held items).
+            if closing == 0 && !vertical && (done || stalled >= STALLED_ROUNDS) && held() {
+                let mut reopened = false;
+                for &(id, l) in &forces {
+                    if matches!(kinds[id], RowKind::Bound(_)) && l > UNSETTLED_FORCE * items[rows[id].up].mass {
+                        let t = &mut trust[rows[id].up];
+                        if *t < INITIAL_TRUST_REGION {
+                            *t = INITIAL_TRUST_REGION;
+                            reopened = true;
+                        }
+                    }
+                }
+                if reopened {
+                    stalled = 0;
+                    continue;
+                }
             }
             if done || (!vertical && stalled >= STALLED_ROUNDS) {
                 report.converged = true;

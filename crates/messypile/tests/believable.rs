@@ -429,3 +429,21 @@ fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
         e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
     assert!(not_past.len() <= 10, "out of equilibrium, not past friction: {not_past:?}");
 }
+
+#[test]
+fn thick_52_report_pile_41_reopens_the_trust_regions_of_held_items() {
+    // `messypile report`'s thick pile of 52 with k = 41: the SLP stalled
+    // (two rounds without a measurable gain) while items still leaned on
+    // trust regions that other items' rejected steps had shrunk, and
+    // stopped there: 21 items out of equilibrium and not past friction. At
+    // such a stop the held items' regions now reopen and the rounds go on.
+    let items = Family::Thick.generate(52, 42 * 0x9E37_79B9 + 52);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    let not_past: Vec<usize> =
+        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
+    assert!(not_past.len() <= 6, "out of equilibrium, not past friction: {not_past:?}");
+}
