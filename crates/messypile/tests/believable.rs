@@ -386,6 +386,21 @@ fn deal_of_200_report_pile_8_rests_a_card_corner_on_a_cards_edge() {
     assert!(e.not_in_equilibrium.len() < 10, "out of equilibrium: {:?}", e.not_in_equilibrium);
 }
 
+/// The report's thick pile of 52 with index `k` (seed `(1 + k) ×
+/// 0x9E3779B9 + 52`), laid out in mode believable: asserts it neither
+/// intersects nor floats, and returns its report and the items out of
+/// equilibrium that the layout does not report past friction.
+fn report_thick_52(k: u64) -> (messypile::believable::BelievableReport, Vec<usize>) {
+    let items = Family::Thick.generate(52, (1 + k) * 0x9E37_79B9 + 52);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    let not_past = e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
+    (out.report.unwrap(), not_past)
+}
+
 #[test]
 fn thick_52_report_pile_18_polish_leaves_nothing_for_the_exact_pass() {
     // `messypile report`'s thick pile of 52 with k = 18: the polish accepts
@@ -393,17 +408,9 @@ fn thick_52_report_pile_18_polish_leaves_nothing_for_the_exact_pass() {
     // clear, as the plane phase's are) its state kept a die 7 mm inside
     // another; the exact pass lifted it, and the cards above it with it,
     // off the contacts the LP had found: 18 items out of equilibrium.
-    let items = Family::Thick.generate(52, 19 * 0x9E37_79B9 + 52);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let report = out.report.as_ref().unwrap();
+    let (report, not_past) = report_thick_52(18);
     assert!(report.max_lift < 1e-6, "largest lift {} m", report.max_lift);
     assert!(report.max_settle < 1e-6, "largest settle {} m", report.max_settle);
-    let poses: Vec<Pose3> = out.poses().collect();
-    let m = measure(&items, &poses);
-    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
-    let e = equilibrium(&items, &poses, EquilibriumParams::default());
-    let not_past: Vec<usize> =
-        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
     assert!(not_past.len() <= 8, "out of equilibrium, not past friction: {not_past:?}");
 }
 
@@ -416,17 +423,9 @@ fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
     // the settling pass lowered them by up to 51 mm, and 39 items were out
     // of equilibrium and not past friction. Run once more from there, the
     // pile's contacts are its own: 6.
-    let items = Family::Thick.generate(52, 4 * 0x9E37_79B9 + 52);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let report = out.report.as_ref().unwrap();
+    let (report, not_past) = report_thick_52(3);
     assert!(report.restarted, "{report:?}");
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
-    let poses: Vec<Pose3> = out.poses().collect();
-    let m = measure(&items, &poses);
-    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
-    let e = equilibrium(&items, &poses, EquilibriumParams::default());
-    let not_past: Vec<usize> =
-        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
     assert!(not_past.len() <= 10, "out of equilibrium, not past friction: {not_past:?}");
 }
 
@@ -437,13 +436,6 @@ fn thick_52_report_pile_41_reopens_the_trust_regions_of_held_items() {
     // trust regions that other items' rejected steps had shrunk, and
     // stopped there: 21 items out of equilibrium and not past friction. At
     // such a stop the held items' regions now reopen and the rounds go on.
-    let items = Family::Thick.generate(52, 42 * 0x9E37_79B9 + 52);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let poses: Vec<Pose3> = out.poses().collect();
-    let m = measure(&items, &poses);
-    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
-    let e = equilibrium(&items, &poses, EquilibriumParams::default());
-    let not_past: Vec<usize> =
-        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
+    let (_, not_past) = report_thick_52(41);
     assert!(not_past.len() <= 6, "out of equilibrium, not past friction: {not_past:?}");
 }
