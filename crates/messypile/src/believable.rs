@@ -1115,11 +1115,7 @@ fn run(
             // mixed 52 seeds 0–41, fans, deals and mixed of 100 seeds 0–9,
             // fans of 200; worst rounds per layout thick 33 → 24, mixed
             // 52 35 → 27, deal 100 28 → 18).
-            let held = || {
-                forces.iter().any(|&(id, l)| {
-                    matches!(kinds[id], RowKind::Bound(_)) && l > UNSETTLED_FORCE * items[rows[id].up].mass
-                })
-            };
+            let held = || held_items(items, &rows, &kinds, &forces).next().is_some();
             if closing == 0 && !vertical && (done || stalled >= STALLED_ROUNDS) && tilted_thin() && !held() {
                 vertical = true;
                 for t in &mut trust {
@@ -1137,13 +1133,10 @@ fn run(
             // one and the SLP goes on (module doc, Held items).
             if closing == 0 && !vertical && (done || stalled >= STALLED_ROUNDS) && held() {
                 let mut reopened = false;
-                for &(id, l) in &forces {
-                    if matches!(kinds[id], RowKind::Bound(_)) && l > UNSETTLED_FORCE * items[rows[id].up].mass {
-                        let t = &mut trust[rows[id].up];
-                        if *t < INITIAL_TRUST_REGION {
-                            *t = INITIAL_TRUST_REGION;
-                            reopened = true;
-                        }
+                for up in held_items(items, &rows, &kinds, &forces) {
+                    if trust[up] < INITIAL_TRUST_REGION {
+                        trust[up] = INITIAL_TRUST_REGION;
+                        reopened = true;
                     }
                 }
                 if reopened {
@@ -1212,11 +1205,9 @@ fn run(
         // once more, from its state restored and settled (both straight up
         // or down, so the 2D poses stay).
         restore(items, &mut th, config.spatial_index);
-        let mut settled: Vec<Pose3> = items.iter().zip(&th).map(|(it, &t)| pose_of(it, t)).collect();
-        settle_down(items, &mut settled, config.spatial_index);
-        for ((t, it), p) in th.iter_mut().zip(items).zip(&settled) {
-            t[2] += p.position.y - pose_of(it, *t).position.y;
-        }
+        move_vertically(items, &mut th, |poses| {
+            settle_down(items, poses, config.spatial_index);
+        });
         let from = PileState { items: items.to_vec(), th, active: Vec::new() };
         let (poses, forces, mut again, state) = run(items, config, Some(&from), false);
         again.reused = report.reused;
@@ -1325,12 +1316,38 @@ fn energy(items: &[Item], th: &[Theta]) -> f64 {
 /// straight up by what clears it of the table and the earlier items, by
 /// raising its height `e` (the 2D pose and the slopes stay).
 fn restore(items: &[Item], th: &mut [Theta], indexed: bool) {
+    move_vertically(items, th, |poses| {
+        lift_clear(items, poses, indexed, false);
+    });
+}
+
+/// Runs a pass that moves poses only straight up or down (restoration's
+/// lift, the settling pass) on the poses of `th`, and takes each item's
+/// vertical move into its height `e`.
+fn move_vertically(items: &[Item], th: &mut [Theta], pass: impl FnOnce(&mut [Pose3])) {
     let mut poses: Vec<Pose3> = items.iter().zip(th.iter()).map(|(it, &t)| pose_of(it, t)).collect();
     let before: Vec<f64> = poses.iter().map(|p| p.position.y).collect();
-    lift_clear(items, &mut poses, indexed, false);
+    pass(&mut poses);
     for ((t, p), y) in th.iter_mut().zip(&poses).zip(before) {
         t[2] += p.position.y - y;
     }
+}
+
+/// The items a trust-region bound holds up in a round's forces (a bound's
+/// multiplier above [`UNSETTLED_FORCE`] of the item's weight), once per
+/// bound row.
+fn held_items<'a>(
+    items: &'a [Item],
+    rows: &'a [PileRow],
+    kinds: &'a [RowKind],
+    forces: &'a [(usize, f64)],
+) -> impl Iterator<Item = usize> + 'a {
+    forces
+        .iter()
+        .filter(move |&&(id, l)| {
+            matches!(kinds[id], RowKind::Bound(_)) && l > UNSETTLED_FORCE * items[rows[id].up].mass
+        })
+        .map(move |&(id, _)| rows[id].up)
 }
 
 /// Where a round's rows come from.
