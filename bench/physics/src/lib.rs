@@ -1,30 +1,82 @@
 //! Settles the same 52- and 200-card deals with rapier3d, one card at a time
 //! until asleep (as a player drops them) and all at once, with default
-//! settings and with settings stiff enough to keep the pile's height; then
-//! measures the final poses with `messypile::check` and compares the time
-//! with messypile's own layout of the same scene.
+//! settings and with settings that keep the pile's height (`height`, see
+//! [`world`]); then measures the final poses with `messypile::check` and
+//! compares the time with messypile's own layout of the same scene.
 //!
 //! `cargo bench` (from bench/physics: 52 and 200 cards with default
-//! settings, 52 with stiff ones) or `cargo run --release -- [--counts
-//! 52,200] [--cases default,stiff]`. Prints a Markdown table. Cards are 63 × 0.3 × 88
-//! mm, friction 0.5, the scene is `Family::Deal.generate(N, 1)`; a run ends
-//! when every body sleeps (or a step bound: 4 000 per card, 40 000 at once).
+//! settings, 52 with the height-keeping ones) or `cargo run --release --
+//! [--counts 52,200] [--cases default,height,stiff]`. Prints a Markdown
+//! table. Cards are 63 × 0.3 × 88 mm, friction 0.5, the scene is
+//! `Family::Deal.generate(N, 1)`; a run ends when every body sleeps (or a
+//! step bound: 4 000 per card, 40 000 at once).
 
 use messypile::check::measure;
 use messypile::{layout, layout_from, Config, Family, Item, Mode, Pose3, Quat, Vec3};
 use rapier3d::prelude::*;
 use std::time::Instant;
 
+/// Rapier's settings, by the name a table row shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Case {
+    /// `IntegrationParameters::default()`: 60 Hz, contacts as springs of
+    /// 30 Hz (60 Hz against the fixed table), 4 solver iterations.
+    Default,
+    /// Settings that keep the pile's height (issue 5), found by search
+    /// (BENCHMARKS.md, session 10): 1 200 Hz steps, contacts at 2 kHz
+    /// (dynamic and static), 8 solver iterations. A contact is a spring, so
+    /// a load of k cards sinks it by about k g / (2π f)²: 30 Hz sinks a
+    /// card on the table by a third of its thickness; 2 kHz needs steps
+    /// short enough to stay stable (at 60 or 600 Hz the 52-card pile
+    /// jitters and never sleeps).
+    Height,
+    /// Sessions 3–9's attempt (dt = 1/(60·128) s, 2 kHz dynamic contacts,
+    /// `length_unit` 1 mm): the pile ends at about half its height — the
+    /// table contact keeps its soft 60 Hz and the millimetre length unit
+    /// shrinks the contact prediction distance to 20 µm.
+    Stiff,
+}
+
+impl Case {
+    /// The case named `name` (`default`, `height`, `stiff`).
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "default" => Some(Self::Default),
+            "height" => Some(Self::Height),
+            "stiff" => Some(Self::Stiff),
+            _ => None,
+        }
+    }
+
+    /// The name [`Case::from_name`] reads.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Default => "default",
+            Self::Height => "height",
+            Self::Stiff => "stiff",
+        }
+    }
+}
+
 /// A rapier world for the cards of `items`, with a fixed table at y = 0.
-fn world(stiff: bool) -> PhysicsWorld {
+fn world(case: Case) -> PhysicsWorld {
     let mut w = PhysicsWorld::default();
-    if stiff {
-        // Stiff enough to keep a deck's height (issue 5): 128 substeps of a
-        // 60 Hz frame, 2 kHz contacts, errors allowed on the card's scale.
-        let p = &mut w.integration_parameters;
-        p.dt = 1.0 / (60.0 * 128.0);
-        p.contact_softness.natural_frequency = 2000.0;
-        p.length_unit = 0.001;
+    let p = &mut w.integration_parameters;
+    match case {
+        Case::Default => {}
+        Case::Height => {
+            p.dt = 1.0 / 1200.0;
+            p.contact_softness.natural_frequency = 2000.0;
+            p.static_contact_softness.natural_frequency = 2000.0;
+            p.num_solver_iterations = 8;
+        }
+        Case::Stiff => {
+            p.dt = 1.0 / (60.0 * 128.0);
+            p.contact_softness.natural_frequency = 2000.0;
+            p.length_unit = 0.001;
+        }
     }
     w.insert(
         RigidBodyBuilder::fixed().translation(Vector::new(0.0, -0.05, 0.0)),
@@ -84,8 +136,8 @@ struct Run {
 }
 
 /// One card at a time: each dropped 1 cm above the pile's current top.
-fn one_by_one(items: &[Item], stiff: bool) -> Run {
-    let mut w = world(stiff);
+fn one_by_one(items: &[Item], case: Case) -> Run {
+    let mut w = world(case);
     let mut handles = Vec::new();
     let t = Instant::now();
     let mut steps = 0;
@@ -105,8 +157,8 @@ fn one_by_one(items: &[Item], stiff: bool) -> Run {
 }
 
 /// All at once: every card released from its own height, 1 mm apart.
-fn all_at_once(items: &[Item], stiff: bool) -> Run {
-    let mut w = world(stiff);
+fn all_at_once(items: &[Item], case: Case) -> Run {
+    let mut w = world(case);
     let t = Instant::now();
     let handles: Vec<_> = items
         .iter()
@@ -165,8 +217,8 @@ fn reordered(items: &[Item], poses: &[Pose3]) -> usize {
 }
 
 /// Prints the comparison table for deals of `counts` cards, rapier run with
-/// each of `cases` (`default`, `stiff`) at the counts `case_counts` allows.
-pub fn table(counts: &[usize], cases: &[String], case_counts: impl Fn(&str, usize) -> bool) {
+/// each of `cases` at the counts `case_counts` allows.
+pub fn table(counts: &[usize], cases: &[Case], case_counts: impl Fn(Case, usize) -> bool) {
     println!("| N | engine | how | time | steps | max penetration | floating | pile top / deck thickness | reordered pairs | time / messypile believable |");
     println!("|---:|---|---|---:|---:|---:|---:|---:|---:|---:|");
     for &n in counts {
@@ -192,13 +244,13 @@ pub fn table(counts: &[usize], cases: &[String], case_counts: impl Fn(&str, usiz
                 t / tb
             );
         }
-        for case in cases.iter().filter(|c| case_counts(c, n)) {
-            let stiff = case == "stiff";
-            for (how, run) in [("one by one", one_by_one(&items, stiff)), ("all at once", all_at_once(&items, stiff))] {
+        for &case in cases.iter().filter(|&&c| case_counts(c, n)) {
+            for (how, run) in [("one by one", one_by_one(&items, case)), ("all at once", all_at_once(&items, case))] {
                 let m = measure(&items, &run.poses);
                 let top = run.poses.iter().map(|q| q.position.y).fold(0.0, f64::max) + items[0].bbox.size().y / 2.0;
                 println!(
-                    "| {n} | rapier3d 0.36 {case} | {how} | {:.3} s | {} | {:.1} µm | {} | {:.2} | {} | {:.2} |",
+                    "| {n} | rapier3d 0.36 {} | {how} | {:.3} s | {} | {:.1} µm | {} | {:.2} | {} | {:.2} |",
+                    case.name(),
                     run.seconds,
                     run.steps,
                     m.max_penetration * 1e6,
@@ -211,7 +263,8 @@ pub fn table(counts: &[usize], cases: &[String], case_counts: impl Fn(&str, usiz
                     // The interactive case: one card dropped on the settled
                     // pile, against messypile's `layout_from` of it.
                     println!(
-                        "| {n} | rapier3d 0.36 {case} | last card | {:.3} s | {steps} | (the pile above) | | | | {:.2} (/ last card) |",
+                        "| {n} | rapier3d 0.36 {} | last card | {:.3} s | {steps} | (the pile above) | | | | {:.2} (/ last card) |",
+                        case.name(),
                         seconds,
                         seconds / td
                     );

@@ -1,5 +1,8 @@
-//! `cargo run --release -- [--counts 52,200] [--cases default,stiff]`: the
-//! comparison table of `messypile_physics_compare` for any counts and cases.
+//! `cargo run --release -- [--counts 52,200] [--cases default,height,stiff]`:
+//! the comparison table of `messypile_physics_compare` for any counts and
+//! cases.
+
+use messypile_physics_compare::{table, Case};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -7,6 +10,13 @@ fn main() {
         args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).cloned().unwrap_or_else(|| def.to_string())
     };
     let counts: Vec<usize> = arg("--counts", "52,200").split(',').filter_map(|s| s.parse().ok()).collect();
-    let cases: Vec<String> = arg("--cases", "default,stiff").split(',').map(str::to_string).collect();
-    messypile_physics_compare::table(&counts, &cases, |_, _| true);
+    let mut cases = Vec::new();
+    for name in arg("--cases", "default,height").split(',') {
+        let Some(case) = Case::from_name(name) else {
+            eprintln!("error: --cases: unknown case `{name}` (default, height, stiff)");
+            std::process::exit(2);
+        };
+        cases.push(case);
+    }
+    table(&counts, &cases, |_, _| true);
 }
