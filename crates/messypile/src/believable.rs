@@ -175,7 +175,7 @@ use crate::layout::{pose_on_plane, Config};
 use crate::mass::SeedMassParams;
 use crate::pile_lp::{solve_pile_with, Budget, PileRow};
 use crate::polygon::{convex_hull_indices, ConvexPolygon};
-use crate::spatial::{Bounds2, Grid, GrowingGrid};
+use crate::spatial::{polygon_bounds, Bounds2, Grid, GrowingGrid};
 
 /// Items no thicker than this fraction of their smaller horizontal size
 /// are thin (dimensionless): the vertical-force polish linearises their
@@ -631,17 +631,23 @@ fn build_rows(
         // the items in between). A conservative superset when the piece
         // budget runs out.
         let mut uncovered: Vec<ConvexPolygon> = vec![sj];
+        // Each piece's bounds: a piece clear of i's box is passed over
+        // without a clip (`apart`).
+        let mut uncovered_bounds: Vec<Bounds2> = vec![polygon_bounds(sj.corners())];
         let mut pair_points: Vec<(usize, usize, Vec2)> = Vec::new();
         let mut next: Vec<ConvexPolygon> = Vec::new();
+        let mut next_bounds: Vec<Bounds2> = Vec::new();
         grid.earlier(&bounds, j, |i| {
             let Some(si) = fs[i].shadow else { return true };
+            let near = |b: &Bounds2| !apart(b, &bounds[i]);
             // Visible through some uncovered piece? Then i can hold j up:
             // rows at the corners of the face cells over their whole
             // overlap (cutting them to the pieces would only add
             // near-duplicate rows, which make the LP degenerate).
             // Any overlap with what is left counts, however small: a small
             // item can rest on a sliver of a larger one.
-            let touched = uncovered.iter().any(|p| p.intersection(&si).is_some());
+            let touched =
+                uncovered.iter().zip(&uncovered_bounds).any(|(p, b)| near(b) && p.intersection(&si).is_some());
             // Row "j's face gj on or above i's face fi at v".
             let push_pair_row = |fi: &Face, gj: &Face, v: Vec2, rows: &mut Vec<PileRow>, kinds: &mut Vec<RowKind>| {
                 // Vertical forces only between two thin items: a row whose
@@ -706,16 +712,29 @@ fn build_rows(
                 return true;
             }
             next.clear();
-            for piece in &uncovered {
-                if piece.overlaps(&si) {
+            next_bounds.clear();
+            let min_area = MIN_PIECE_FRACTION * sj.area();
+            for (piece, b) in uncovered.iter().zip(&uncovered_bounds) {
+                if near(b) && piece.overlaps(&si) {
+                    let from = next.len();
                     piece.difference_into(&si, &mut next);
+                    let mut kept = from;
+                    for q in from..next.len() {
+                        if next[q].area() >= min_area {
+                            next[kept] = next[q];
+                            kept += 1;
+                        }
+                    }
+                    next.truncate(kept);
+                    next_bounds.extend(next[from..].iter().map(|p| polygon_bounds(p.corners())));
                 } else {
+                    // Left whole: its area was kept when it was made.
                     next.push(*piece);
+                    next_bounds.push(*b);
                 }
             }
-            let min_area = MIN_PIECE_FRACTION * sj.area();
-            next.retain(|p| p.area() >= min_area);
             core::mem::swap(&mut uncovered, &mut next);
+            core::mem::swap(&mut uncovered_bounds, &mut next_bounds);
             // Covered: nothing further down can hold j up.
             !uncovered.is_empty()
         });
@@ -724,6 +743,21 @@ fn build_rows(
 
 /// Corners of one face pair closer than this are one row, metres (0.1 µm).
 pub const MERGE_DISTANCE_M: f64 = 1e-7;
+
+/// Bounds farther apart than this on an axis hold polygons that cannot
+/// meet (metres, a thousandth of the base length): every corner a clip
+/// makes lies within both polygons up to rounding (~1e-17 m at table
+/// scale), so the clip of two polygons whose bounds are this far apart is
+/// empty, and skipping it changes no output.
+pub const APART_GAP_M: f64 = 1e-3 * crate::tolerance::LINEAR_SLOP_M;
+
+/// Whether two bounds are more than [`APART_GAP_M`] apart on an axis.
+fn apart((lo_a, hi_a): &Bounds2, (lo_b, hi_b): &Bounds2) -> bool {
+    lo_a.x > hi_b.x + APART_GAP_M
+        || lo_b.x > hi_a.x + APART_GAP_M
+        || lo_a.z > hi_b.z + APART_GAP_M
+        || lo_b.z > hi_a.z + APART_GAP_M
+}
 
 /// Side faces of a pair take part only when the two items' tilts add up
 /// to more than this (radians, 45°). A side face is steeper than 90° minus
