@@ -118,6 +118,29 @@
 //! step); penalising their rows at the candidate by their height, 408 →
 //! 391 at 52 but 315 → 341 on thick piles of 100 (neither kept).
 //!
+//! **Second-order correction.** A candidate whose restoration raised the
+//! energy past the current state's (the step's linearisation let tilted
+//! faces dip into their neighbours, and lifting them out costs more than
+//! the step gained) is not rejected at once: the rows are built at the
+//! unrestored candidate, one more LP from there (same trust regions, warm
+//! from this round's active rows) corrects it, and the corrected point,
+//! restored, is judged by the same merit (the second-order correction of
+//! Fletcher 1982, "Second order corrections for non-differentiable
+//! optimization": the cure for steps that the linearisation of curved
+//! constraints makes a merit function reject, the Maratos effect). Only if that
+//! fails too is the step rejected and every trust region shrunk; rejected
+//! steps had shrunk the regions of every item, and items still tipping
+//! then ended held by their bounds (the report's 200-card deal k = 3: 25
+//! rounds, one card held; corrected, 9 rounds and none). Measured with the
+//! exact-cone check, items out of equilibrium and not reported past
+//! friction, on the report's seeds: deals of 200 (34 piles) 23 → 1, items
+//! held by a bound 19 → 0; fans of 200 (8 piles) 206 → 130; mixed 100 (10)
+//! 53 → 33; thick 52 (42) 306 → 284, thick 100 (10) 256 → 231; thick 200
+//! (12) 729 → 720 and mixed 200 (12) 120 → 127 (noise: accepting only a
+//! corrected point that lowers the merit strictly gave 720 and 117, and
+//! deals of 200 5); the families of 52 and the deals and fans of 100
+//! unchanged.
+//!
 //! **Held items.** A rejected candidate shrinks every trust region
 //! fourfold, so an item still tipping can end a stall held by its slope
 //! bounds, its region shrunk by other items' rejected steps: the SLP would
@@ -1093,9 +1116,10 @@ fn run(
         // as the nearest pile above it that intersects nothing, so its
         // merit is its energy.
         involved.clear();
+        let unrestored = cand.clone();
         restore(items, &mut cand, config.spatial_index);
         let cand_base = energy(items, &cand);
-        let cand_merit = if last {
+        let mut cand_merit = if last {
             cand_base
         } else {
             build_rows(items, &cand, &trust, vertical, &mut cand_rows, &mut cand_kinds);
@@ -1108,8 +1132,35 @@ fn run(
         // would weigh their lift against a penetration penalty (a 200-card
         // fan rejected the lift of its last card eight times over, and the
         // exact pass lifted it 82 mm instead).
-        let accept = ((iter == 0 || vertical) && round.optimal)
+        let mut accept = ((iter == 0 || vertical) && round.optimal)
             || cand_merit <= *current_merit.get_or_insert_with(|| merit(items, &th)) + slack;
+        // Second-order correction (module doc): a step rejected for the
+        // energy its restoration added is corrected from where it went.
+        if !accept && !vertical && !last && involved.is_empty() {
+            let mut corrected = unrestored;
+            build_rows(items, &corrected, &trust, vertical, &mut cand_rows, &mut cand_kinds);
+            let start = row_starts(n, &cand_rows);
+            let warm = map_active(&prev_active, &prev_up, &cand_kinds, &start);
+            let fix = solve_round(items, &corrected, &cand_rows, warm.as_deref(), config.lp_work_per_row, &cold);
+            report.pivots += fix.pivots;
+            for (t, d) in corrected.iter_mut().zip(&fix.delta) {
+                for k in 0..3 {
+                    t[k] += d[k];
+                }
+            }
+            restore(items, &mut corrected, config.spatial_index);
+            build_rows(items, &corrected, &trust, vertical, &mut cand_rows, &mut cand_kinds);
+            let fixed_merit =
+                energy(items, &corrected) + new_overlap_penalty(items, &rows, &cand_rows, &cand_kinds, &mut involved);
+            if fix.optimal && current_merit.is_some_and(|m| fixed_merit <= m + slack) {
+                accept = true;
+                cand = corrected;
+                cand_merit = fixed_merit;
+            } else {
+                // Rejected as the first candidate was: for its energy.
+                involved.clear();
+            }
+        }
         if accept {
             for j in 0..n {
                 let d = round.delta[j];

@@ -386,12 +386,12 @@ fn deal_of_200_report_pile_8_rests_a_card_corner_on_a_cards_edge() {
     assert!(e.not_in_equilibrium.len() < 10, "out of equilibrium: {:?}", e.not_in_equilibrium);
 }
 
-/// The report's thick pile of 52 with index `k` (seed `(1 + k) ×
-/// 0x9E3779B9 + 52`), laid out in mode believable: asserts it neither
-/// intersects nor floats, and returns its report and the items out of
-/// equilibrium that the layout does not report past friction.
-fn report_thick_52(k: u64) -> (messypile::believable::BelievableReport, Vec<usize>) {
-    let items = Family::Thick.generate(52, (1 + k) * 0x9E37_79B9 + 52);
+/// The report's pile of `count` items of `family` with index `k` (seed
+/// `(1 + k) × 0x9E3779B9 + count`), laid out in mode believable: asserts it
+/// neither intersects nor floats, and returns its report and the items out
+/// of equilibrium that the layout does not report past friction.
+fn report_pile(family: Family, count: usize, k: u64) -> (messypile::believable::BelievableReport, Vec<usize>) {
+    let items = family.generate(count, (1 + k) * 0x9E37_79B9 + count as u64);
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
     let poses: Vec<Pose3> = out.poses().collect();
     let m = measure(&items, &poses);
@@ -399,6 +399,10 @@ fn report_thick_52(k: u64) -> (messypile::believable::BelievableReport, Vec<usiz
     let e = equilibrium(&items, &poses, EquilibriumParams::default());
     let not_past = e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
     (out.report.unwrap(), not_past)
+}
+
+fn report_thick_52(k: u64) -> (messypile::believable::BelievableReport, Vec<usize>) {
+    report_pile(Family::Thick, 52, k)
 }
 
 #[test]
@@ -427,6 +431,21 @@ fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
     assert!(report.restarted, "{report:?}");
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
     assert!(not_past.len() <= 10, "out of equilibrium, not past friction: {not_past:?}");
+}
+
+#[test]
+fn deal_200_report_pile_3_corrects_a_step_its_restoration_would_reject() {
+    // `messypile report`'s deal of 200 with k = 3: a round tilted cards
+    // 11–13 by 0.6°, their faces dipped into their neighbours, and lifting
+    // them out cost more energy than the step gained; the step was
+    // rejected, every trust region shrank fourfold, and after 25 rounds
+    // card 125 was still held by its slope bound, out of equilibrium.
+    // Corrected from where the step went (one more LP there), it is
+    // taken: 9 rounds, nothing held.
+    let (report, not_past) = report_pile(Family::Deal, 200, 3);
+    assert_eq!(report.unsettled, 0, "{report:?}");
+    assert!(report.iterations <= 16, "{report:?}");
+    assert!(not_past.is_empty(), "out of equilibrium, not past friction: {not_past:?}");
 }
 
 #[test]
