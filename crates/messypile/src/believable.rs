@@ -120,26 +120,31 @@
 //!
 //! **Second-order correction.** A candidate whose restoration raised the
 //! energy past the current state's (the step's linearisation let tilted
-//! faces dip into their neighbours, and lifting them out costs more than
+//! faces dip into their neighbours, and lifting them out cost more than
 //! the step gained) is not rejected at once: the rows are built at the
 //! unrestored candidate, one more LP from there (same trust regions, warm
 //! from this round's active rows) corrects it, and the corrected point,
-//! restored, is judged by the same merit (the second-order correction of
-//! Fletcher 1982, "Second order corrections for non-differentiable
+//! restored, is taken if it lowers the merit (the second-order correction
+//! of Fletcher 1982, "Second order corrections for non-differentiable
 //! optimization": the cure for steps that the linearisation of curved
-//! constraints makes a merit function reject, the Maratos effect). Only if that
-//! fails too is the step rejected and every trust region shrunk; rejected
-//! steps had shrunk the regions of every item, and items still tipping
-//! then ended held by their bounds (the report's 200-card deal k = 3: 25
-//! rounds, one card held; corrected, 9 rounds and none). Measured with the
-//! exact-cone check, items out of equilibrium and not reported past
-//! friction, on the report's seeds: deals of 200 (34 piles) 23 → 1, items
-//! held by a bound 19 → 0; fans of 200 (8 piles) 206 → 130; mixed 100 (10)
-//! 53 → 33; thick 52 (42) 306 → 284, thick 100 (10) 256 → 231; thick 200
-//! (12) 729 → 720 and mixed 200 (12) 120 → 127 (noise: accepting only a
-//! corrected point that lowers the merit strictly gave 720 and 117, and
-//! deals of 200 5); the families of 52 and the deals and fans of 100
-//! unchanged.
+//! constraints makes a merit function reject, the Maratos effect). Either
+//! way every trust region shrinks fourfold, as for a rejection: the
+//! linearisation was poor over them. Measured with the exact-cone check,
+//! items out of equilibrium and not reported past friction, on the
+//! report's seeds: deals of 200 (34 piles) 23 → 14 (k = 8: 26 rounds
+//! unconverged and 7 out → 22 rounds, 1); fans of 200 (8 piles) 206 →
+//! 157; mixed 200 (34) 355 → 322; thick 52 (42) 306 → 280; thick 100
+//! (10) 256 → 222; mixed 100 (10) 53 → 53; the deals, fans and mixed
+//! piles of 52 and 100 otherwise unchanged. Not kept: taking a corrected
+//! point that does not raise the merit by more than the acceptance slack,
+//! without shrinking (deals of 200 → 1, fans of 200 → 130, but mixed 200
+//! → 587: corrected steps that gained nothing stalled the SLP into a
+//! polish that two-cycled and handed back the frictionless optimum, k = 12
+//! with 132 items out); taking only lowering ones without shrinking (deals
+//! 5, mixed 200 420); halving a polish region below a step that turns back
+//! on the last (damps those two-cycles, mixed 200 371, but every region so
+//! shrunk holds its item: 220 cards of the deals of 200 reported
+//! unsettled).
 //!
 //! **Held items.** A rejected candidate shrinks every trust region
 //! fourfold, so an item still tipping can end a stall held by its slope
@@ -1134,6 +1139,7 @@ fn run(
         // exact pass lifted it 82 mm instead).
         let mut accept = ((iter == 0 || vertical) && round.optimal)
             || cand_merit <= *current_merit.get_or_insert_with(|| merit(items, &th)) + slack;
+        let mut corrected_step = false;
         // Second-order correction (module doc): a step rejected for the
         // energy its restoration added is corrected from where it went.
         if !accept && !vertical && !last && involved.is_empty() {
@@ -1152,10 +1158,12 @@ fn run(
             build_rows(items, &corrected, &trust, vertical, &mut cand_rows, &mut cand_kinds);
             let fixed_merit =
                 energy(items, &corrected) + new_overlap_penalty(items, &rows, &cand_rows, &cand_kinds, &mut involved);
-            if fix.optimal && current_merit.is_some_and(|m| fixed_merit <= m + slack) {
+            // Only a corrected point that lowers the merit (module doc).
+            if fix.optimal && current_merit.is_some_and(|m| fixed_merit < m) {
                 accept = true;
                 cand = corrected;
                 cand_merit = fixed_merit;
+                corrected_step = true;
             } else {
                 // Rejected as the first candidate was: for its energy.
                 involved.clear();
@@ -1174,6 +1182,14 @@ fn run(
                     }
                 } else if closing == 0 && round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
                     trust[j] = (trust[j] * 2.0).min(MAX_TRUST_REGION);
+                }
+            }
+            // A corrected step is taken, but the linearisation was poor
+            // over these regions: they shrink as for a rejection (module
+            // doc, Second-order correction).
+            if corrected_step {
+                for t in &mut trust {
+                    *t *= 0.25;
                 }
             }
             let gain = current_merit.map_or(f64::INFINITY, |m| m - cand_merit);

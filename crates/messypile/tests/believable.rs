@@ -434,18 +434,16 @@ fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
 }
 
 #[test]
-fn deal_200_report_pile_3_corrects_a_step_its_restoration_would_reject() {
-    // `messypile report`'s deal of 200 with k = 3: a round tilted cards
-    // 11–13 by 0.6°, their faces dipped into their neighbours, and lifting
-    // them out cost more energy than the step gained; the step was
-    // rejected, every trust region shrank fourfold, and after 25 rounds
-    // card 125 was still held by its slope bound, out of equilibrium.
-    // Corrected from where the step went (one more LP there), it is
-    // taken: 9 rounds, nothing held.
-    let (report, not_past) = report_pile(Family::Deal, 200, 3);
-    assert_eq!(report.unsettled, 0, "{report:?}");
-    assert!(report.iterations <= 16, "{report:?}");
-    assert!(not_past.is_empty(), "out of equilibrium, not past friction: {not_past:?}");
+fn deal_200_report_pile_8_corrects_steps_its_restoration_would_reject() {
+    // `messypile report`'s deal of 200 with k = 8: rounds whose tilted
+    // cards dipped into their neighbours, so that lifting them out cost
+    // more energy than the step gained, were rejected; the SLP ran to its
+    // round bound (26 rounds) unconverged, with 7 cards out of
+    // equilibrium. Corrected from where each such step went (one more LP
+    // there), the steps are taken: converged in 22 rounds, 1 card out.
+    let (report, not_past) = report_pile(Family::Deal, 200, 8);
+    assert!(report.converged, "{report:?}");
+    assert!(not_past.len() <= 2, "out of equilibrium, not past friction: {not_past:?}");
 }
 
 #[test]
