@@ -1186,7 +1186,8 @@ fn run(
             }
             // A corrected step is taken, but the linearisation was poor
             // over these regions: they shrink as for a rejection (module
-            // doc, Second-order correction).
+            // doc, Second-order correction; a region the first step ran
+            // into has just doubled, so it ends halved).
             if corrected_step {
                 for t in &mut trust {
                     *t *= 0.25;
