@@ -888,6 +888,46 @@ fn start_objective(items: &[Item]) -> Vec<[f64; 3]> {
         .collect()
 }
 
+/// `th` moved by the LP's increments.
+fn stepped(th: &[Theta], delta: &[Theta]) -> Vec<Theta> {
+    th.iter().zip(delta).map(|(t, d)| [t[0] + d[0], t[1] + d[1], t[2] + d[2]]).collect()
+}
+
+/// A round's LP at `th` on `rows`, warm from the previous round's active
+/// rows (`prev`: their kinds and items) where they can all be found again
+/// (the optimum moves little between rounds).
+fn solve_warm(
+    items: &[Item],
+    th: &[Theta],
+    rows: &[PileRow],
+    kinds: &[RowKind],
+    (prev_active, prev_up): (&[RowKind], &[usize]),
+    config: &Config,
+    cold: &[[f64; 3]],
+) -> Round {
+    let start = row_starts(items.len(), rows);
+    let warm = if prev_active.is_empty() { None } else { map_active(prev_active, prev_up, kinds, &start) };
+    solve_round(items, th, rows, warm.as_deref(), config.lp_work_per_row, cold)
+}
+
+/// Builds a candidate's rows (into `cand_rows`, `cand_kinds`) and returns
+/// the merit's penalty on the overlaps new at it ([`new_overlap_penalty`],
+/// against the current `rows`).
+#[allow(clippy::too_many_arguments)]
+fn rows_and_new_overlaps(
+    items: &[Item],
+    cand: &[Theta],
+    trust: &[f64],
+    vertical: bool,
+    rows: &[PileRow],
+    cand_rows: &mut Vec<PileRow>,
+    cand_kinds: &mut Vec<RowKind>,
+    involved: &mut Vec<usize>,
+) -> f64 {
+    build_rows(items, cand, trust, vertical, cand_rows, cand_kinds);
+    new_overlap_penalty(items, rows, cand_rows, cand_kinds, involved)
+}
+
 fn solve_round(
     items: &[Item],
     th: &[Theta],
@@ -1076,11 +1116,7 @@ fn run(
             }
             NextRows::Current => set_bounds(&mut rows, &kinds, &trust),
         }
-        // Warm start from the previous round's active rows, where they can
-        // all be found again (the optimum moves little between rounds).
-        let start = row_starts(n, &rows);
-        let warm = if prev_active.is_empty() { None } else { map_active(&prev_active, &prev_up, &kinds, &start) };
-        let round = solve_round(items, &th, &rows, warm.as_deref(), config.lp_work_per_row, &cold);
+        let round = solve_warm(items, &th, &rows, &kinds, (&prev_active, &prev_up), config, &cold);
         prev_active = round.forces.iter().map(|&(id, _)| kinds[id]).collect();
         prev_up = round.forces.iter().map(|&(id, _)| rows[id].up).collect();
         report.iterations = iter + 1;
@@ -1098,15 +1134,8 @@ fn run(
         // merit like any other (accepting it regardless cost the thick
         // family: 140 of 208 items out of equilibrium against 126, tilt p95
         // 49° against 22°).
-        let mut cand = th.clone();
-        let mut biggest = 0.0f64;
-        for j in 0..n {
-            let d = round.delta[j];
-            for k in 0..3 {
-                cand[j][k] += d[k];
-            }
-            biggest = biggest.max(d[0].abs()).max(d[1].abs()).max(d[2].abs());
-        }
+        let mut cand = stepped(&th, &round.delta);
+        let biggest = round.delta.iter().flatten().fold(0.0f64, |m, d| m.max(d.abs()));
         // A round the LP could not finish (pivot budget, a singular
         // refactorisation) still ends at a feasible point of its rows: it is
         // judged by the same merit, but never widens a trust region.
@@ -1127,8 +1156,17 @@ fn run(
         let mut cand_merit = if last {
             cand_base
         } else {
-            build_rows(items, &cand, &trust, vertical, &mut cand_rows, &mut cand_kinds);
-            cand_base + new_overlap_penalty(items, &rows, &cand_rows, &cand_kinds, &mut involved)
+            cand_base
+                + rows_and_new_overlaps(
+                    items,
+                    &cand,
+                    &trust,
+                    vertical,
+                    &rows,
+                    &mut cand_rows,
+                    &mut cand_kinds,
+                    &mut involved,
+                )
         };
         let slack = ACCEPT_SLACK_M * items.iter().map(|it| it.mass).fold(0.0, f64::max);
         // A polish round has no merit to lower (module doc). Round 0 is
@@ -1143,21 +1181,22 @@ fn run(
         // Second-order correction (module doc): a step rejected for the
         // energy its restoration added is corrected from where it went.
         if !accept && !vertical && !last && involved.is_empty() {
-            let mut corrected = unrestored;
-            build_rows(items, &corrected, &trust, vertical, &mut cand_rows, &mut cand_kinds);
-            let start = row_starts(n, &cand_rows);
-            let warm = map_active(&prev_active, &prev_up, &cand_kinds, &start);
-            let fix = solve_round(items, &corrected, &cand_rows, warm.as_deref(), config.lp_work_per_row, &cold);
+            build_rows(items, &unrestored, &trust, vertical, &mut cand_rows, &mut cand_kinds);
+            let fix = solve_warm(items, &unrestored, &cand_rows, &cand_kinds, (&prev_active, &prev_up), config, &cold);
             report.pivots += fix.pivots;
-            for (t, d) in corrected.iter_mut().zip(&fix.delta) {
-                for k in 0..3 {
-                    t[k] += d[k];
-                }
-            }
+            let mut corrected = stepped(&unrestored, &fix.delta);
             restore(items, &mut corrected, config.spatial_index);
-            build_rows(items, &corrected, &trust, vertical, &mut cand_rows, &mut cand_kinds);
-            let fixed_merit =
-                energy(items, &corrected) + new_overlap_penalty(items, &rows, &cand_rows, &cand_kinds, &mut involved);
+            let fixed_merit = energy(items, &corrected)
+                + rows_and_new_overlaps(
+                    items,
+                    &corrected,
+                    &trust,
+                    vertical,
+                    &rows,
+                    &mut cand_rows,
+                    &mut cand_kinds,
+                    &mut involved,
+                );
             // Only a corrected point that lowers the merit (module doc).
             if fix.optimal && current_merit.is_some_and(|m| fixed_merit < m) {
                 accept = true;
