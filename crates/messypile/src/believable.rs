@@ -198,11 +198,12 @@
 
 use crate::check::{separation, Obb};
 use crate::geom::{Plane, Pose3, Vec2, Vec3};
+use crate::groups::Groups;
 use crate::item::Item;
 use crate::layout::{pose_on_plane, Config};
 use crate::mass::SeedMassParams;
 use crate::pile_lp::{solve_pile_with, Budget, PileRow};
-use crate::polygon::{convex_hull_indices, ConvexPolygon};
+use crate::polygon::ConvexPolygon;
 use crate::spatial::{polygon_bounds, Bounds2, Grid, GrowingGrid};
 
 /// Items no thicker than this fraction of their smaller horizontal size
@@ -398,14 +399,14 @@ impl Face {
 /// `Box3::corners` with that axis's bit fixed.
 fn face_corners(axis: usize, positive: bool) -> [usize; 4] {
     let bit = 1 << axis;
-    let others: Vec<usize> = (0..8).filter(|c| (c & bit != 0) == positive).collect();
-    // Order the 4 corners around the face: c0, c0^b1, c0^b1^b2, c0^b2.
+    // Order the 4 corners around the face: c0, c0^b1, c0^b1^b2, c0^b2,
+    // from the lowest corner index with the axis's bit as `positive` says.
     let (b1, b2) = match axis {
         0 => (2, 4),
         1 => (1, 4),
         _ => (1, 2),
     };
-    let c0 = others[0];
+    let c0 = if positive { bit } else { 0 };
     [c0, c0 ^ b1, c0 ^ b1 ^ b2, c0 ^ b2]
 }
 
@@ -481,9 +482,7 @@ fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
 
 /// Convex hull of the projected corners, as a polygon.
 fn shadow_of(world: &[Vec3; 8]) -> Option<ConvexPolygon> {
-    let p: Vec<Vec2> = world.iter().map(|c| c.xz()).collect();
-    let hull: Vec<Vec2> = convex_hull_indices(&p).into_iter().map(|i| p[i]).collect();
-    ConvexPolygon::new(&hull).ok()
+    ConvexPolygon::hull(&world.map(Vec3::xz)).ok()
 }
 
 /// Height of the centre of mass and its gradient in θ.
@@ -495,17 +494,16 @@ fn com_linear(item: &Item, th: Theta) -> (f64, [f64; 3]) {
     (y(th), [ga, gb, 1.0])
 }
 
-/// Bottom corners (index into `Box3::corners`), their heights and gradients.
-fn bottom_corners_linear(item: &Item, th: Theta) -> [(usize, f64, [f64; 3]); 4] {
+/// Bottom corners (index into `Box3::corners`), their heights and gradients
+/// (`poses`: the item's at θ, a±δ, b±δ, [`Faces::poses`]).
+fn bottom_corners_linear(item: &Item, poses: &[Pose3; 5]) -> [(usize, f64, [f64; 3]); 4] {
     let local = item.bbox.corners();
     let idx = face_corners(1, false);
-    let y = |t: Theta, c: usize| pose_of(item, t).transform_point(local[c]).y;
+    let y = |k: usize, c: usize| poses[k].transform_point(local[c]).y;
     idx.map(|c| {
-        let ga =
-            (y([th[0] + SLOPE_STEP, th[1], th[2]], c) - y([th[0] - SLOPE_STEP, th[1], th[2]], c)) / (2.0 * SLOPE_STEP);
-        let gb =
-            (y([th[0], th[1] + SLOPE_STEP, th[2]], c) - y([th[0], th[1] - SLOPE_STEP, th[2]], c)) / (2.0 * SLOPE_STEP);
-        (c, y(th, c), [ga, gb, 1.0])
+        let ga = (y(1, c) - y(2, c)) / (2.0 * SLOPE_STEP);
+        let gb = (y(3, c) - y(4, c)) / (2.0 * SLOPE_STEP);
+        (c, y(0, c), [ga, gb, 1.0])
     })
 }
 
@@ -617,17 +615,23 @@ fn build_rows(
     // the pair lists it replaces were 1.2 GB for a 10 000-card stack).
     let bounds: Vec<Bounds2> = items
         .iter()
-        .zip(th)
-        .map(|(it, &t)| {
-            let (lo, hi) = Obb::new(it, pose_of(it, t)).aabb();
+        .zip(&fs)
+        .map(|(it, f)| {
+            let (lo, hi) = Obb::new(it, f.poses[0]).aabb();
             (lo.xz(), hi.xz())
         })
         .collect();
     let grid = Grid::new(&bounds);
     let mut reach_sum = 0.0;
+    // Per-item scratch, kept across items.
+    let mut uncovered: Vec<ConvexPolygon> = Vec::new();
+    let mut uncovered_bounds: Vec<Bounds2> = Vec::new();
+    let mut pair_points: Vec<(usize, usize, Vec2)> = Vec::new();
+    let mut next: Vec<ConvexPolygon> = Vec::new();
+    let mut next_bounds: Vec<Bounds2> = Vec::new();
     for (j, item) in items.iter().enumerate() {
         // Table: every bottom corner above y = 0.
-        for (c, h, g) in bottom_corners_linear(item, th[j]) {
+        for (c, h, g) in bottom_corners_linear(item, &fs[j].poses) {
             rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs: -h });
             kinds.push(RowKind::Table(c));
         }
@@ -658,13 +662,12 @@ fn build_rows(
         // where they show through (the rest is implied, point by point, by
         // the items in between). A conservative superset when the piece
         // budget runs out.
-        let mut uncovered: Vec<ConvexPolygon> = vec![sj];
+        uncovered.clear();
+        uncovered.push(sj);
         // Each piece's bounds: a piece clear of i's box is passed over
         // without a clip (`apart`).
-        let mut uncovered_bounds: Vec<Bounds2> = vec![polygon_bounds(sj.corners())];
-        let mut pair_points: Vec<(usize, usize, Vec2)> = Vec::new();
-        let mut next: Vec<ConvexPolygon> = Vec::new();
-        let mut next_bounds: Vec<Bounds2> = Vec::new();
+        uncovered_bounds.clear();
+        uncovered_bounds.push(polygon_bounds(sj.corners()));
         grid.earlier(&bounds, j, |i| {
             let Some(si) = fs[i].shadow else { return true };
             let near = |b: &Bounds2| !apart(b, &bounds[i]);
@@ -938,33 +941,30 @@ fn solve_round(
 ) -> Round {
     let n = items.len();
     let comp = components(n, rows);
-    let mut members: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for (i, &c) in comp.iter().enumerate() {
-        members[c].push(i);
-    }
-    let mut rows_of: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let members = Groups::new(n, || comp.iter().enumerate().map(|(i, &c)| (c, i)));
+    let rows_of = Groups::new(n, || rows.iter().enumerate().map(|(id, r)| (comp[r.up], id)));
     // Each row's index within its component's LP.
     let mut lid = vec![0usize; rows.len()];
-    for (id, r) in rows.iter().enumerate() {
-        lid[id] = rows_of[comp[r.up]].len();
-        rows_of[comp[r.up]].push(id);
+    for root in 0..n {
+        for (k, &id) in rows_of.of(root).iter().enumerate() {
+            lid[id] = k;
+        }
     }
     // The warm start split by component, in local row ids: one pass over
     // it, not one per component (a 10 000-item scatter has thousands of
     // components: per-component passes over every row took 5.3 s of its
     // 5.4 s layout, against 1.3 s in all before warm starts became the
     // rule in session 6).
-    let mut warm_of: Vec<Vec<usize>> = vec![Vec::new(); if warm.is_some() { n } else { 0 }];
-    for &id in warm.unwrap_or(&[]) {
-        warm_of[comp[rows[id].up]].push(lid[id]);
-    }
+    let warm_of = Groups::new(if warm.is_some() { n } else { 0 }, || {
+        warm.unwrap_or(&[]).iter().map(|&id| (comp[rows[id].up], lid[id]))
+    });
     let mut delta = vec![[0.0; 3]; n];
     let mut forces = Vec::new();
     let mut pivots = 0;
     let mut optimal = true;
     let mut local = vec![usize::MAX; n];
     for root in 0..n {
-        let m = &members[root];
+        let m = members.of(root);
         if m.is_empty() {
             continue;
         }
@@ -978,7 +978,8 @@ fn solve_round(
                 g.map(|v| v * items[i].mass)
             })
             .collect();
-        let lrows: Vec<PileRow> = rows_of[root]
+        let lrows: Vec<PileRow> = rows_of
+            .of(root)
             .iter()
             .map(|&id| {
                 let r = rows[id];
@@ -988,7 +989,7 @@ fn solve_round(
         let per = PIVOTS_PER_ITEM;
         // The warm start restricted to this component, in local row ids.
         let start: Option<&[usize]> = warm.and_then(|_| {
-            let mine = &warm_of[root][..];
+            let mine = warm_of.of(root);
             // All of its items' rows, or (a pile that grew, see
             // `PileState`) those of its first items: the LP places the
             // others on top.
@@ -1008,7 +1009,7 @@ fn solve_round(
                 for (k, &i) in m.iter().enumerate() {
                     delta[i] = s.x[k];
                 }
-                forces.extend(s.active.iter().map(|&(lid, l)| (rows_of[root][lid], l)));
+                forces.extend(s.active.iter().map(|&(lid, l)| (rows_of.of(root)[lid], l)));
                 pivots += s.pivots;
                 optimal &= s.optimal;
             }

@@ -58,6 +58,7 @@ pub mod check;
 pub mod equilibrium;
 pub mod error;
 pub mod geom;
+mod groups;
 pub mod item;
 #[cfg(feature = "json")]
 pub mod json;

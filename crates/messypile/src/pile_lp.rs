@@ -40,6 +40,7 @@
 //! dependent rows swapped for rows along the free directions).
 //! Everything is sequential f64 arithmetic: the same bits on every target.
 
+use crate::groups::Groups;
 use crate::simplex::{solve3, solve_lp3, Row3};
 
 /// One row of the pile LP: `g_up · x[up] + g_down · x[down] ≥ rhs`.
@@ -928,13 +929,9 @@ pub fn solve_pile_with(
     let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
     let mut active = w0;
     let mut in_active = vec![false; rows.len()];
-    let mut rows_of_item: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for (id, r) in rows.iter().enumerate() {
-        rows_of_item[r.up].push(id);
-        if let Some(dn) = r.down {
-            rows_of_item[dn].push(id);
-        }
-    }
+    let rows_of_item = Groups::new(n, || {
+        rows.iter().enumerate().flat_map(|(id, r)| [Some((r.up, id)), r.down.map(|dn| (dn, id))].into_iter().flatten())
+    });
     // Right-hand sides, shifted where a skipped row was crossed.
     let mut rhs: Vec<f64> = rows.iter().map(|r| r.rhs).collect();
     let mut skipped: Vec<usize> = Vec::new();
@@ -1118,7 +1115,7 @@ pub fn solve_pile_with(
         for j in 0..n {
             moved[j] = d[3 * j] != 0.0 || d[3 * j + 1] != 0.0 || d[3 * j + 2] != 0.0;
             if moved[j] {
-                reach += rows_of_item[j].len();
+                reach += rows_of_item.of(j).len();
             }
         }
         // One row's part of the test (rows in id order, so ties stay
@@ -1160,7 +1157,7 @@ pub fn solve_pile_with(
             touched.clear();
             for j in 0..n {
                 if moved[j] {
-                    for &id in &rows_of_item[j] {
+                    for &id in rows_of_item.of(j) {
                         if stamp[id] != pivots + 1 {
                             stamp[id] = pivots + 1;
                             touched.push(id);

@@ -340,32 +340,87 @@ impl ConvexPolygon {
 /// deterministic. Fewer than 3 distinct points give them all (sorted).
 #[must_use]
 pub fn convex_hull_indices(points: &[Vec2]) -> Vec<usize> {
-    let mut idx: Vec<usize> = (0..points.len()).filter(|&i| points[i].is_finite()).collect();
-    idx.sort_by(|&a, &b| {
+    let mut idx = vec![0; points.len()];
+    let mut hull = vec![0; 2 * points.len()];
+    let len = hull_into(points, &mut idx, &mut hull);
+    hull.truncate(len);
+    hull
+}
+
+/// [`convex_hull_indices`] into caller-owned scratch (`idx`: at least
+/// `points.len()` entries, `hull`: at least twice that), so that a hull of
+/// a few points allocates nothing; returns the hull's length in `hull`.
+fn hull_into(points: &[Vec2], idx: &mut [usize], hull: &mut [usize]) -> usize {
+    let mut m = 0;
+    for (i, p) in points.iter().enumerate() {
+        if p.is_finite() {
+            idx[m] = i;
+            m += 1;
+        }
+    }
+    let idx = &mut idx[..m];
+    // A total order (ties by index), so an unstable sort gives the one result.
+    idx.sort_unstable_by(|&a, &b| {
         let (p, q) = (points[a], points[b]);
         p.x.total_cmp(&q.x).then(p.z.total_cmp(&q.z)).then(a.cmp(&b))
     });
-    idx.dedup_by(|a, b| points[*a] == points[*b]);
-    if idx.len() < 3 {
-        return idx;
-    }
-    let mut hull: Vec<usize> = Vec::with_capacity(2 * idx.len());
-    for pass in 0..2 {
-        let start = hull.len();
-        let seq: Box<dyn Iterator<Item = &usize>> =
-            if pass == 0 { Box::new(idx.iter()) } else { Box::new(idx.iter().rev()) };
-        for &i in seq {
-            while hull.len() >= start + 2
-                && orient2d(points[hull[hull.len() - 2]], points[hull[hull.len() - 1]], points[i])
-                    != Orientation::CounterClockwise
-            {
-                hull.pop();
-            }
-            hull.push(i);
+    // Consecutive repeats of a point: the first stays.
+    let mut m = 0;
+    for k in 0..idx.len() {
+        if m == 0 || points[idx[k]] != points[idx[m - 1]] {
+            idx[m] = idx[k];
+            m += 1;
         }
-        hull.pop();
     }
-    hull
+    let idx = &idx[..m];
+    if m < 3 {
+        hull[..m].copy_from_slice(idx);
+        return m;
+    }
+    let mut len = 0;
+    for pass in 0..2 {
+        let start = len;
+        for k in 0..m {
+            let i = if pass == 0 { idx[k] } else { idx[m - 1 - k] };
+            while len >= start + 2
+                && orient2d(points[hull[len - 2]], points[hull[len - 1]], points[i]) != Orientation::CounterClockwise
+            {
+                len -= 1;
+            }
+            hull[len] = i;
+            len += 1;
+        }
+        len -= 1;
+    }
+    len
+}
+
+impl ConvexPolygon {
+    /// The convex hull of at most [`MAX_CORNERS`] points
+    /// ([`convex_hull_indices`]) as a polygon, without allocating: the same
+    /// as [`ConvexPolygon::new`] of the hull's points.
+    ///
+    /// # Errors
+    /// [`PolygonError::TooManyCorners`] for more than [`MAX_CORNERS`]
+    /// points; otherwise [`ConvexPolygon::new`]'s (fewer than 3 distinct
+    /// finite points: [`PolygonError::TooFewCorners`]).
+    pub fn hull(points: &[Vec2]) -> Result<Self, PolygonError> {
+        if points.len() > MAX_CORNERS {
+            return Err(PolygonError::TooManyCorners);
+        }
+        let mut idx = [0usize; MAX_CORNERS];
+        let mut hull = [0usize; 2 * MAX_CORNERS];
+        let len = hull_into(points, &mut idx, &mut hull);
+        if len < 3 {
+            return Err(PolygonError::TooFewCorners);
+        }
+        let mut corners = [Vec2::ZERO; MAX_CORNERS];
+        for (c, &i) in corners.iter_mut().zip(&hull[..len]) {
+            *c = points[i];
+        }
+        // The monotone chain keeps only strict left turns.
+        Self::from_left_turns(&corners[..len])
+    }
 }
 
 fn separated_by_an_edge(a: &ConvexPolygon, b: &ConvexPolygon) -> bool {

@@ -120,3 +120,68 @@ fn two_quads_never_exceed_eight_corners() {
         assert_inside_both(&out, &a, &b);
     }
 }
+
+/// `ConvexPolygon::hull` (allocation-free) against the hull by indices
+/// made a polygon with every check: the same corners, or both errors.
+fn hull_agrees(points: &[Vec2]) -> Result<ConvexPolygon, PolygonError> {
+    let by_index: Vec<Vec2> = messypile::polygon::convex_hull_indices(points).into_iter().map(|i| points[i]).collect();
+    let hull = ConvexPolygon::hull(points);
+    assert_eq!(hull, ConvexPolygon::new(&by_index), "{points:?}");
+    hull
+}
+
+#[test]
+fn hull_of_a_box_shadow_is_its_six_outer_corners() {
+    // Two offset squares: a tilted box's top and bottom seen from above.
+    let mut pts: Vec<Vec2> = rect(0.0, 0.0, 1.0, 1.0).corners().to_vec();
+    pts.extend(rect(0.2, 0.1, 1.2, 1.1).corners());
+    let h = hull_agrees(&pts).unwrap();
+    assert_eq!(h.len(), 6);
+    // The square swept by the offset (0.2, 0.1): 1 + 0.2 + 0.1.
+    assert!((h.area() - 1.3).abs() < 1e-12, "{}", h.area());
+}
+
+#[test]
+fn hull_of_duplicated_points() {
+    let sq = rect(0.0, 0.0, 1.0, 1.0);
+    let pts: Vec<Vec2> = sq.corners().iter().chain(sq.corners()).copied().collect();
+    assert_eq!(
+        hull_agrees(&pts).unwrap().corners(),
+        &[Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(1.0, 1.0), Vec2::new(0.0, 1.0)]
+    );
+}
+
+#[test]
+fn hull_drops_collinear_points() {
+    let pts = [Vec2::new(0.0, 0.0), Vec2::new(0.5, 0.0), Vec2::new(1.0, 0.0), Vec2::new(1.0, 1.0), Vec2::new(0.0, 1.0)];
+    assert_eq!(hull_agrees(&pts).unwrap().len(), 4);
+}
+
+#[test]
+fn hull_of_clockwise_and_counter_clockwise_input_is_the_same() {
+    let ccw = [Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(1.0, 1.0), Vec2::new(0.0, 1.0)];
+    let mut cw = ccw;
+    cw.reverse();
+    assert_eq!(hull_agrees(&ccw).unwrap(), hull_agrees(&cw).unwrap());
+}
+
+#[test]
+fn hull_of_degenerate_sets_is_an_error() {
+    let p = Vec2::new(0.3, 0.4);
+    assert_eq!(hull_agrees(&[p, p, p]), Err(PolygonError::TooFewCorners));
+    let line = [Vec2::new(0.0, 0.0), Vec2::new(1.0, 1.0), Vec2::new(2.0, 2.0), Vec2::new(0.5, 0.5)];
+    assert_eq!(hull_agrees(&line), Err(PolygonError::TooFewCorners));
+    let nan = [Vec2::new(f64::NAN, 0.0), Vec2::new(1.0, 0.0), Vec2::new(0.0, 1.0), Vec2::new(1.0, 1.0)];
+    assert_eq!(hull_agrees(&nan).unwrap().len(), 3, "a non-finite point is left out");
+    let many = [Vec2::new(0.0, 0.0); 17];
+    assert_eq!(ConvexPolygon::hull(&many), Err(PolygonError::TooManyCorners));
+}
+
+proptest::proptest! {
+    #[test]
+    fn hull_matches_the_hull_by_indices(pts in proptest::collection::vec((-3i32..4, -3i32..4), 0..16)) {
+        // A small integer grid: many duplicates and collinear triples.
+        let pts: Vec<Vec2> = pts.into_iter().map(|(x, z)| Vec2::new(f64::from(x) * 0.25, f64::from(z) * 0.5)).collect();
+        let _ = hull_agrees(&pts);
+    }
+}
