@@ -40,7 +40,8 @@
 //! 0.3 mm thickness), and the LP puts its forces at the edges of their
 //! contacts, so no margin is left: a 52-card fan came out with 51 cards
 //! each 0.3 % out of balance (`imbalance` ≈ 0.003 > 1e-3), a 200-card fan
-//! with 170 of 200 (seed 1). So once the frictionless SLP has converged,
+//! with 170 of 200 (seed 1). So once the frictionless SLP has converged
+//! (or nearly: [`POLISH_START_STEP`]),
 //! the rows between thin items ([`THIN_ITEM_RATIO`]: cards) are
 //! linearised again as the vertical displacement of the material point at
 //! each contact (central differences of the material point, not of the
@@ -1258,7 +1259,8 @@ fn run(
             // fans of 200; worst rounds per layout thick 33 → 24, mixed
             // 52 35 → 27, deal 100 28 → 18).
             let held = || held_items(items, &rows, &kinds, &forces).next().is_some();
-            if closing == 0 && !vertical && (done || stalled >= STALLED_ROUNDS) && tilted_thin() && !held() {
+            let near = iter > 0 && round.optimal && biggest < POLISH_START_STEP;
+            if closing == 0 && !vertical && (near || stalled >= STALLED_ROUNDS) && tilted_thin() && !held() {
                 vertical = true;
                 for t in &mut trust {
                     *t = t.min(POLISH_TRUST_REGION);
@@ -1417,6 +1419,24 @@ pub const CLOSING_TRUST_REGION: f64 = 1e-4;
 /// poses, which neither linearisation follows): a 200-card fan's fell by
 /// ×0.6 a round, so 8 rounds left 5 of 6 such fans unpolished.
 pub const POLISH_ROUNDS: u32 = 16;
+
+/// The frictionless SLP hands over to the polish once a solved round's
+/// step is below this (radians about, and metres), not only below
+/// [`CONVERGED_STEP`]: near its optimum the plane phase converges about
+/// quadratically (a 52-card deal's steps 6.4e-2, 6.1e-5, 3.4e-8; a
+/// scatter's 1.2e-2, 8.4e-7, 5.2e-12), so a step of 1e-4 leaves it within
+/// about 1e-6 of its optimum, well inside the polish's first trust region
+/// ([`POLISH_TRUST_REGION`]), and the round that would only confirm it is
+/// the polish's first instead (the polish re-linearises everything and
+/// confirms its own result). Measured (`examples/probe F 52 1`, rounds and
+/// callgrind instructions, against handing over at [`CONVERGED_STEP`]):
+/// deal 4 → 3 rounds, 117.3 → 111.9 M; scatter 4 → 3, 11.70 → 10.28 M;
+/// fan 6 → 5, 359.4 → 343.7 M; mixed 7 → 7 (seed 1 at 52 each). Items out of equilibrium
+/// (exact-cone check, the report's seeds) unchanged on deals, fans, mixed
+/// and scatters of 52 (42 piles each), deals, fans and mixed of 100 (10)
+/// and deals and mixed of 200 (34); fans of 200 (34) 437 → 436. 1e-5 kept
+/// the deal at 4 rounds; 1e-3 saved no more rounds than 1e-4 on these.
+pub const POLISH_START_STEP: f64 = 1e-4;
 
 /// A pile whose thin items all have slopes below this (dimensionless) is
 /// not polished: the gradients of the two linearisations differ by slope ×

@@ -167,11 +167,14 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+// Session 11: the polish starts once a plane step is below
+// `POLISH_START_STEP` (1e-4), without a round that only confirms the plane
+// optimum: the polished piles' last bits change (was 0x8dcf_22c1_eeea_9cc7).
 // Session 8: small LPs keep the active matrix's inverse explicitly
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0x8dcf_22c1_eeea_9cc7;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x2617_9cfc_2a15_041f;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
