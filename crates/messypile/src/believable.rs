@@ -17,7 +17,10 @@
 //! * **bounds**: a trust region on each slope.
 //!
 //! Heights of tilted faces are nonlinear in `θ`; each row is linearised at
-//! the current poses (central differences, step [`SLOPE_STEP`]) and the
+//! the current poses (central differences, step [`SLOPE_STEP`]; between two
+//! cards as the gap of the contact's feature — a corner over a face, or two
+//! edges crossing — whose material points move with the poses, where the
+//! gap at a fixed table point is wrong to first order: `pair_linear`) and the
 //! linear program ([`crate::pile_lp`]) is solved again from the new poses
 //! until they stop changing (sequential linear programming, at most
 //! [`Config::max_iterations`](crate::Config) rounds; the layout reports
@@ -174,6 +177,47 @@
 //! pile of the deal, scatter, stack or fan families of 52 (seeds 1–3)
 //! restarts, nor any pile of the determinism corpus.
 //!
+//! **Rows between cards.** In the plane phase a row between two thin
+//! items is the gap of the contact's feature (`pair_linear`): a corner of
+//! one face over the other face, or an edge of one crossing an edge of the
+//! other, whose material points move with the poses. The gap at a fixed
+//! table point is exact only while both faces are planes over that point;
+//! a card's far corner moves sideways as the card tilts (its half-length
+//! times the sine of the tilt), and the gap under a moving corner changes
+//! by the faces' relative slope times that move, to first order in the
+//! step: the LP stepped corners into their neighbours, restoration lifted
+//! them out, the merit rose and the step was rejected (the report's fan of
+//! 100, k = 29: card 58 lifted by 5e-4 × each step, 26 rounds with it held
+//! by a bound and no polish, 42 cards out of equilibrium; with feature
+//! rows 9 rounds and none). A feature's gap is only piecewise smooth: on a
+//! card seesawing on an edge the feature switches between rounds, and the
+//! SLP can end with an item held by its bound (fan of 100, k = 14: card 25
+//! on card 24's edge, 74 cards out; none with fixed-point rows). So a
+//! layout that ends with any item held by a bound (its last LP solved) is
+//! run once more with every row at fixed table points (`RowModel`), and
+//! the run kept is the one whose polish was not reverted, then with fewer
+//! items held, then converged (the first on a tie; ranked by items held
+//! first, with a second run whenever a card was held, the fans of 200
+//! below came out at 131: k = 7 kept a reverted polish with 130 cards out
+//! over a run with one card held and 1 out). Measured with the exact-cone check,
+//! items out of equilibrium and not reported past friction on the report's
+//! seeds, fixed-point rows → feature rows → with the second run: fans of
+//! 100 (42 piles) 42 → 74 → 0, of 200 (8) 157 → 26 → 2; deals of 200 (34)
+//! 14 → 13 → 11; mixed piles of 52 (42) 1 → 1 → 1, of 100 (42) 191 → 167
+//! → 170, of 200 (34) 322 → 286 → 297; thick piles of 10 (42) 10 → 11 →
+//! 10, of 52 (42) 280 → 305 → 275, of 100 (10) 222 → 224 → 179; in all
+//! 1 239 → 1 107 → 945. The price is rounds: summed over those piles, fans
+//! of 200 245 → 334, deals of 200 439 → 708, mixed 200 887 → 1 626, thick
+//! 52 1 312 → 2 444 (most thick piles end with a die or tile held, as the
+//! model of fixed 2D poses leaves side faces on side faces; their second
+//! run differs only in its card rows). Running again only when cards alone
+//! were held cost less (thick 52 1 439 rounds) but kept thick 52 at 305
+//! and left a mixed pile of 52 (seed 2) with a token held. Not kept either:
+//! feature rows for every pair (thick items too: thick 52 348, thick 100
+//! 295) and in the polish (mixed piles of 52, seed 1, 7 → 40 rounds);
+//! polishing a pile whose held items are frozen (fans of 100 74, thick 52
+//! 320, deals of 200 19).
+//!
 //! An SLP that reaches its round bound unconverged takes two closing
 //! rounds with tiny trust regions ([`CLOSING_ROUNDS`]), so the contacts of
 //! the state it returns are the geometry's, not a long step's
@@ -272,7 +316,8 @@ pub struct ContactForce {
 /// Diagnostics of a believable layout.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct BelievableReport {
-    /// SLP rounds run.
+    /// SLP rounds run (over both runs when the layout ran twice: module
+    /// doc, Rows between cards, and Restart).
     pub iterations: u32,
     /// Whether the poses stopped changing within the bound.
     pub converged: bool,
@@ -367,6 +412,9 @@ struct Face {
     side: bool,
     /// Which face (0..6).
     id: usize,
+    /// The box corners (`Box3::corners` indices) at `poly`'s corners, in
+    /// its order.
+    corners: [usize; 4],
 }
 
 impl Face {
@@ -394,6 +442,121 @@ impl Face {
         // A vertical move of the item moves every face by the same amount.
         (h0, [ga, gb, 1.0])
     }
+}
+
+/// What a cell corner of a face pair is, geometrically: the contact's
+/// feature, whose material points the row follows (see [`pair_linear`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Feature {
+    /// A corner of the upper item's lower face (a box corner index), over
+    /// the lower item's face.
+    UpperCorner(usize),
+    /// A corner of the lower item's upper face, under the upper item's face.
+    LowerCorner(usize),
+    /// Where an edge of the upper face (its two box corners) crosses an
+    /// edge of the lower face, seen from above.
+    Crossing((usize, usize), (usize, usize)),
+}
+
+/// Cell corners this close to a face corner are that corner, metres
+/// (clipping copies a polygon's corners that lie inside the other exactly;
+/// the rest are edge crossings).
+const FEATURE_MATCH_M: f64 = 1e-12;
+
+/// The feature at cell corner `v` of the upper face `gj` over the lower
+/// face `fi` (`None` when `v` is none of them within reach: rounding).
+fn feature_at(fi: &Face, gj: &Face, v: Vec2) -> Option<Feature> {
+    let near = |p: Vec2| (p - v).length_squared() <= FEATURE_MATCH_M * FEATURE_MATCH_M;
+    if let Some(k) = gj.poly.corners().iter().position(|&p| near(p)) {
+        return Some(Feature::UpperCorner(gj.corners[k]));
+    }
+    if let Some(k) = fi.poly.corners().iter().position(|&p| near(p)) {
+        return Some(Feature::LowerCorner(fi.corners[k]));
+    }
+    // The pair of edges that pass nearest to v.
+    let off = |poly: &ConvexPolygon, k: usize| {
+        let c = poly.corners();
+        let (a, b) = (c[k], c[(k + 1) % c.len()]);
+        let d = b - a;
+        let len2 = d.length_squared();
+        if !(len2 > 0.0) {
+            return f64::INFINITY;
+        }
+        ((v - a).cross(d)).abs() / len2.sqrt()
+    };
+    let best = |poly: &ConvexPolygon| (0..poly.len()).map(|k| (k, off(poly, k))).min_by(|a, b| a.1.total_cmp(&b.1));
+    let (kj, dj) = best(&gj.poly)?;
+    let (ki, di) = best(&fi.poly)?;
+    (dj.max(di) <= 1e-9).then(|| {
+        let edge = |f: &Face, k: usize| (f.corners[k], f.corners[(k + 1) % 4]);
+        Feature::Crossing(edge(gj, kj), edge(fi, ki))
+    })
+}
+
+/// The vertical gap of a contact feature between the upper item (at its
+/// pose `pj`, its face's plane `plane_j`) and the lower item (`pi`,
+/// `plane_i`): of its material points, which move with the poses.
+fn feature_gap(
+    feature: Feature,
+    (local_j, pj, plane_j): (&[Vec3; 8], Pose3, Plane),
+    (local_i, pi, plane_i): (&[Vec3; 8], Pose3, Plane),
+) -> Option<f64> {
+    match feature {
+        Feature::UpperCorner(c) => {
+            let p = pj.transform_point(local_j[c]);
+            Some(p.y - plane_i.height_at(p.xz()))
+        }
+        Feature::LowerCorner(c) => {
+            let q = pi.transform_point(local_i[c]);
+            Some(plane_j.height_at(q.xz()) - q.y)
+        }
+        Feature::Crossing((j0, j1), (i0, i1)) => {
+            let (a0, a1) = (pj.transform_point(local_j[j0]), pj.transform_point(local_j[j1]));
+            let (b0, b1) = (pi.transform_point(local_i[i0]), pi.transform_point(local_i[i1]));
+            // a0 + s (a1 − a0) = b0 + t (b1 − b0) in (x, z).
+            let (da, db, w) = (a1.xz() - a0.xz(), b1.xz() - b0.xz(), b0.xz() - a0.xz());
+            let den = da.cross(db);
+            if !(den.abs() > 1e-12 * da.length() * db.length()) {
+                return None;
+            }
+            let (s, t) = (w.cross(db) / den, w.cross(da) / den);
+            Some((a0.y + s * (a1.y - a0.y)) - (b0.y + t * (b1.y - b0.y)))
+        }
+    }
+}
+
+/// The row "upper face `gj` of item `j` on or above lower face `fi` of item
+/// `i`" at cell corner `v`, linearised as the gap of the contact's feature
+/// ([`feature_at`]): a corner of one face over the other's face, or two
+/// edges crossing. Returns `(gap, ∂gap/∂θ_j, ∂gap/∂θ_i)`, or `None` when
+/// the feature cannot be told (the caller then uses the gap at the fixed
+/// table point `v`).
+///
+/// Why, and what it measured: module doc, Rows between cards. As a force,
+/// the fixed-point row also acts along the wrong face's normal (the upper
+/// face's, where a corner on a face is pushed along that face's normal).
+/// Used between two thin items in the plane phase only.
+#[allow(clippy::too_many_arguments)]
+fn pair_linear(
+    fi: &Face,
+    gj: &Face,
+    v: Vec2,
+    (item_i, poses_i): (&Item, &[Pose3; 5]),
+    (item_j, poses_j): (&Item, &[Pose3; 5]),
+) -> Option<(f64, [f64; 3], [f64; 3])> {
+    let feature = feature_at(fi, gj, v)?;
+    let (local_i, local_j) = (item_i.bbox.corners(), item_j.bbox.corners());
+    let gap = |kj: usize, ki: usize| {
+        feature_gap(feature, (&local_j, poses_j[kj], gj.planes[kj]), (&local_i, poses_i[ki], fi.planes[ki]))
+    };
+    let g0 = gap(0, 0)?;
+    let d = 2.0 * SLOPE_STEP;
+    let gj_a = (gap(1, 0)? - gap(2, 0)?) / d;
+    let gj_b = (gap(3, 0)? - gap(4, 0)?) / d;
+    let gi_a = (gap(0, 1)? - gap(0, 2)?) / d;
+    let gi_b = (gap(0, 3)? - gap(0, 4)?) / d;
+    let all = [g0, gj_a, gj_b, gi_a, gi_b];
+    all.iter().all(|x| x.is_finite()).then_some((g0, [gj_a, gj_b, 1.0], [gi_a, gi_b, -1.0]))
 }
 
 /// The 6 faces of a box: (local axis, sign). Their corners: bit patterns of
@@ -455,9 +618,11 @@ fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
                 continue;
             }
             let mut pts = idx.map(|c| world[c].xz());
+            let mut corners = idx;
             let area2 = (pts[1] - pts[0]).cross(pts[2] - pts[0]);
             if area2 < 0.0 {
                 pts.reverse();
+                corners.reverse();
             }
             let Ok(poly) = ConvexPolygon::new(&pts) else { continue };
             let planes = core::array::from_fn(|k| {
@@ -470,6 +635,7 @@ fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
                 bottom: axis == 1 && !positive,
                 side: axis != 1,
                 id: 2 * axis + usize::from(positive),
+                corners,
             };
             if n.y > 0.0 {
                 up.push(face);
@@ -604,6 +770,7 @@ fn build_rows(
     th: &[Theta],
     trust: &[f64],
     vertical: bool,
+    features: bool,
     rows: &mut Vec<PileRow>,
     kinds: &mut Vec<RowKind>,
 ) {
@@ -680,6 +847,7 @@ fn build_rows(
             // item can rest on a sliver of a larger one.
             let touched =
                 uncovered.iter().zip(&uncovered_bounds).any(|(p, b)| near(b) && p.intersection(&si).is_some());
+            let features_between_thin = features && !vertical && is_thin(&items[i]) && is_thin(item);
             // Row "j's face gj on or above i's face fi at v".
             let push_pair_row = |fi: &Face, gj: &Face, v: Vec2, rows: &mut Vec<PileRow>, kinds: &mut Vec<RowKind>| {
                 // Vertical forces only between two thin items: a row whose
@@ -688,7 +856,17 @@ fn build_rows(
                 let vertical = fs[i].vertical && fs[j].vertical;
                 let (hf, gf) = fi.linear(&items[i], th[i], v, vertical, &fs[i].poses);
                 let (hg, gg) = gj.linear(item, th[j], v, vertical, &fs[j].poses);
-                rows.push(PileRow { up: j, down: Some(i), g_up: gg, g_down: gf.map(|x| -x), rhs: hf - hg });
+                // Between two thin items in the plane phase, the contact's
+                // feature (`pair_linear`; the polish wants vertical forces
+                // there, module doc); its gap at the current poses is the
+                // fixed point's, to rounding.
+                let features = if features_between_thin {
+                    pair_linear(fi, gj, v, (&items[i], &fs[i].poses), (item, &fs[j].poses))
+                } else {
+                    None
+                };
+                let (g_up, g_down) = features.map_or((gg, gf.map(|x| -x)), |(_, up, down)| (up, down));
+                rows.push(PileRow { up: j, down: Some(i), g_up, g_down, rhs: hf - hg });
                 kinds.push(RowKind::Pair { below: i, point: v, faces: (fi.id, gj.id) });
             };
             if touched {
@@ -923,12 +1101,13 @@ fn rows_and_new_overlaps(
     cand: &[Theta],
     trust: &[f64],
     vertical: bool,
+    features: bool,
     rows: &[PileRow],
     cand_rows: &mut Vec<PileRow>,
     cand_kinds: &mut Vec<RowKind>,
     involved: &mut Vec<usize>,
 ) -> f64 {
-    build_rows(items, cand, trust, vertical, cand_rows, cand_kinds);
+    build_rows(items, cand, trust, vertical, features, cand_rows, cand_kinds);
     new_overlap_penalty(items, rows, cand_rows, cand_kinds, involved)
 }
 
@@ -1041,17 +1220,49 @@ pub fn layout_believable_from(
     config: &Config,
     start: Option<&PileState>,
 ) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
-    run(items, config, start, true)
+    let first = run(items, config, start, true, RowModel::Features);
+    // A layout that ends with an item held by its trust bound is run again
+    // with the rows at fixed table points (module doc, Rows between cards);
+    // not one whose last LP was not solved (its multipliers are no forces,
+    // and a starved budget would only be spent twice).
+    if first.report.unsettled == 0 || !first.report.optimal {
+        return (first.poses, first.forces, first.report, first.state);
+    }
+    let second = run(items, config, start, true, RowModel::FixedPoints);
+    let (iterations, pivots) =
+        (first.report.iterations + second.report.iterations, first.report.pivots + second.report.pivots);
+    // A reverted polish leaves the whole frictionless optimum (most tilted
+    // cards out of balance), one held card only itself and what it carries.
+    let worse = |r: &Run| (r.polish_reverted, r.report.unsettled, !r.report.converged);
+    let mut kept = if worse(&second) < worse(&first) { second } else { first };
+    kept.report.iterations = iterations;
+    kept.report.pivots = pivots;
+    (kept.poses, kept.forces, kept.report, kept.state)
+}
+
+/// How the plane phase linearises the rows between two cards (thin items).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum RowModel {
+    /// The gap of the contact's feature (`pair_linear`).
+    Features,
+    /// The gap at a fixed table point, as every other row.
+    FixedPoints,
+}
+
+/// One run of the SLP ([`run`]).
+struct Run {
+    poses: Vec<Pose3>,
+    forces: Vec<Vec<ContactForce>>,
+    report: BelievableReport,
+    state: PileState,
+    /// Whether a polish ran and its result was given up for the
+    /// frictionless optimum.
+    polish_reverted: bool,
 }
 
 /// [`layout_believable_from`]; `may_restart`: whether a pile that the exact
 /// passes had to move may be laid out once more from there (module doc).
-fn run(
-    items: &[Item],
-    config: &Config,
-    start: Option<&PileState>,
-    may_restart: bool,
-) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
+fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: bool, model: RowModel) -> Run {
     let n = items.len();
     let mut th: Vec<Theta> = vec![[0.0; 3]; n];
     // The shared items start where they were, on the rows that held them;
@@ -1092,6 +1303,8 @@ fn run(
     let mut closing = 0u32;
     let mut vertical = false;
     let mut plane_best: Option<Snapshot> = None;
+    let mut polish_reverted = false;
+    let features = model == RowModel::Features;
     for iter in 0..config.max_iterations.max(1) + POLISH_ROUNDS.max(CLOSING_ROUNDS) {
         if iter >= config.max_iterations.max(1) && !vertical {
             // At the bound: the closing rounds (`CLOSING_ROUNDS`), then stop.
@@ -1110,7 +1323,7 @@ fn run(
         // accepted candidate (whose rows were built to judge it) patches
         // those instead of building again.
         match next {
-            NextRows::Build => build_rows(items, &th, &trust, vertical, &mut rows, &mut kinds),
+            NextRows::Build => build_rows(items, &th, &trust, vertical, features, &mut rows, &mut kinds),
             NextRows::Candidate => {
                 core::mem::swap(&mut rows, &mut cand_rows);
                 core::mem::swap(&mut kinds, &mut cand_kinds);
@@ -1164,6 +1377,7 @@ fn run(
                     &cand,
                     &trust,
                     vertical,
+                    features,
                     &rows,
                     &mut cand_rows,
                     &mut cand_kinds,
@@ -1183,7 +1397,7 @@ fn run(
         // Second-order correction (module doc): a step rejected for the
         // energy its restoration added is corrected from where it went.
         if !accept && !vertical && !last && involved.is_empty() {
-            build_rows(items, &unrestored, &trust, vertical, &mut cand_rows, &mut cand_kinds);
+            build_rows(items, &unrestored, &trust, vertical, features, &mut cand_rows, &mut cand_kinds);
             let fix = solve_warm(items, &unrestored, &cand_rows, &cand_kinds, (&prev_active, &prev_up), config, &cold);
             report.pivots += fix.pivots;
             let mut corrected = stepped(&unrestored, &fix.delta);
@@ -1194,6 +1408,7 @@ fn run(
                     &corrected,
                     &trust,
                     vertical,
+                    features,
                     &rows,
                     &mut cand_rows,
                     &mut cand_kinds,
@@ -1319,6 +1534,7 @@ fn run(
     if vertical && !report.converged {
         if let Some(b) = plane_best.take() {
             best = b;
+            polish_reverted = true;
             report.converged = true;
         }
     }
@@ -1353,12 +1569,12 @@ fn run(
             settle_down(items, poses, config.spatial_index);
         });
         let from = PileState { items: items.to_vec(), th, active: Vec::new() };
-        let (poses, forces, mut again, state) = run(items, config, Some(&from), false);
-        again.reused = report.reused;
-        again.iterations += report.iterations;
-        again.pivots += report.pivots;
-        again.restarted = true;
-        return (poses, forces, again, state);
+        let mut again = run(items, config, Some(&from), false, model);
+        again.report.reused = report.reused;
+        again.report.iterations += report.iterations;
+        again.report.pivots += report.pivots;
+        again.report.restarted = true;
+        return again;
     }
     // Forces per item, from the last round's multipliers.
     let mut per: Vec<Vec<ContactForce>> = vec![Vec::new(); n];
@@ -1386,7 +1602,7 @@ fn run(
             }
         }
     }
-    (poses, per, report, state)
+    Run { poses, forces: per, report, state, polish_reverted }
 }
 
 /// A layout whose exact passes lift or lower an item by more than this

@@ -167,6 +167,8 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+// Session 12: rows between cards follow the contact's feature in the plane
+// phase (`pair_linear`), other steps (was 0x2617_9cfc_2a15_041f).
 // Session 11: the polish starts once a plane step is below
 // `POLISH_START_STEP` (1e-4), without a round that only confirms the plane
 // optimum: the polished piles' last bits change (was 0x8dcf_22c1_eeea_9cc7).
@@ -174,7 +176,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0x2617_9cfc_2a15_041f;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x3159_fff9_4008_193c;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -317,6 +319,46 @@ fn card_piles_come_to_rest_on_contacts_alone() {
             assert_eq!(r.unsettled, 0, "{} seed {seed}: {r:?}", family.name());
         }
     }
+}
+
+/// Items out of equilibrium (the exact-cone check) and not reported past
+/// friction.
+fn out_not_past_friction(items: &[Item]) -> Vec<usize> {
+    let out = layout(items.to_vec(), &Config::with_mode(Mode::Believable)).unwrap();
+    let poses: Vec<Pose3> = out.poses().collect();
+    let e = equilibrium(items, &poses, EquilibriumParams::default());
+    e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect()
+}
+
+/// The report's fan of 100 cards k = 29 (seed (1 + 29) · 0x9E3779B9 + 100):
+/// with every pair row the gap at a fixed table point, card 58's far corner
+/// over card 41's top moved sideways as it tilted, restoration lifted it by
+/// 5e-4 × each step's size, every such step was rejected, and the SLP ran
+/// its 26 rounds with card 58 held by a trust bound, unpolished: 42 cards
+/// out of equilibrium. Rows that follow the corner (`pair_linear`): 9
+/// rounds, none out.
+#[test]
+fn fan_of_100_cards_k29_corner_rows_follow_the_corner() {
+    let items = Family::Fan.generate(100, 30 * 0x9E37_79B9 + 100);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let r = out.report.unwrap();
+    assert!(r.converged && r.unsettled == 0, "{r:?}");
+    assert_eq!(out_not_past_friction(&items), Vec::<usize>::new());
+}
+
+/// The report's fan of 100 cards k = 14 (seed 15 · 0x9E3779B9 + 100): with
+/// feature rows card 25 seesawed on card 24's edge, the feature under it
+/// switching between rounds, and ended its 26 rounds held by its trust
+/// bound: the pile was not polished and 74 cards were out of equilibrium
+/// (none with fixed-point rows, which the layout then runs: module doc,
+/// Rows between cards).
+#[test]
+fn fan_of_100_cards_k14_seesaw_on_an_edge_falls_back_to_fixed_points() {
+    let items = Family::Fan.generate(100, 15 * 0x9E37_79B9 + 100);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let r = out.report.unwrap();
+    assert!(r.converged && r.unsettled == 0, "{r:?}");
+    assert_eq!(out_not_past_friction(&items), Vec::<usize>::new());
 }
 
 /// A 52-card fan (`Family::Fan`, seed 4): the frictionless optimum left 51
