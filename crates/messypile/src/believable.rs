@@ -192,31 +192,36 @@
 //! rows 9 rounds and none). A feature's gap is only piecewise smooth: on a
 //! card seesawing on an edge the feature switches between rounds, and the
 //! SLP can end with an item held by its bound (fan of 100, k = 14: card 25
-//! on card 24's edge, 74 cards out; none with fixed-point rows). So a
-//! layout that ends with any item held by a bound (its last LP solved) is
-//! run once more with every row at fixed table points (`RowModel`), and
-//! the run kept is the one whose polish was not reverted, then with fewer
-//! items held, then converged (the first on a tie; ranked by items held
-//! first, with a second run whenever a card was held, the fans of 200
-//! below came out at 131: k = 7 kept a reverted polish with 130 cards out
-//! over a run with one card held and 1 out). Measured with the exact-cone check,
-//! items out of equilibrium and not reported past friction on the report's
-//! seeds, fixed-point rows → feature rows → with the second run: fans of
-//! 100 (42 piles) 42 → 74 → 0, of 200 (8) 157 → 26 → 2; deals of 200 (34)
-//! 14 → 13 → 11; mixed piles of 52 (42) 1 → 1 → 1, of 100 (42) 191 → 167
-//! → 170, of 200 (34) 322 → 286 → 297; thick piles of 10 (42) 10 → 11 →
-//! 10, of 52 (42) 280 → 305 → 275, of 100 (10) 222 → 224 → 179; in all
-//! 1 239 → 1 107 → 945. The price is rounds: summed over those piles, fans
-//! of 200 245 → 334, deals of 200 439 → 708, mixed 200 887 → 1 626, thick
-//! 52 1 312 → 2 444 (most thick piles end with a die or tile held, as the
-//! model of fixed 2D poses leaves side faces on side faces; their second
-//! run differs only in its card rows). Running again only when cards alone
-//! were held cost less (thick 52 1 439 rounds) but kept thick 52 at 305
-//! and left a mixed pile of 52 (seed 2) with a token held. Not kept either:
-//! feature rows for every pair (thick items too: thick 52 348, thick 100
-//! 295) and in the polish (mixed piles of 52, seed 1, 7 → 40 rounds);
-//! polishing a pile whose held items are frozen (fans of 100 74, thick 52
-//! 320, deals of 200 19).
+//! on card 24's edge, 74 cards out; none with fixed-point rows). So a pile
+//! of cards alone (every item thin) whose layout ends with an item held by
+//! a bound (its last LP solved) is run once more with every row at fixed
+//! table points (`RowModel`), and the run kept is the one whose polish was
+//! not reverted, then with fewer items held, then converged (the first on
+//! a tie; ranked by items held first, with a second run whenever a card
+//! was held, the fans of 200 below came out at 131: k = 7 kept a reverted
+//! polish with 130 cards out over a run with one card held and 1 out).
+//! Measured with the exact-cone check, items out of equilibrium and not
+//! reported past friction on the report's seeds, fixed-point rows →
+//! feature rows → with the second run: fans of 100 (42 piles) 42 → 74 →
+//! 0, of 200 (8) 157 → 26 → 2; deals of 200 (34) 14 → 13 → 11; mixed
+//! piles of 52 (42) 1 → 1, of 100 (42) 191 → 167, of 200 (34) 322 → 286;
+//! thick piles of 10 (42) 10 → 11, of 52 (42) 280 → 305, of 100 (10)
+//! 222 → 224; in all 1 239 → 1 007. Rounds summed over those piles: fans
+//! of 100 414 → 367, of 200 245 → 334, deals of 200 439 → 708, mixed and
+//! thick within 12 % of before (mixed 200 887 → 900, thick 52 1 312 →
+//! 1 268, thick 100 301 → 361). A second run for every pile with an item
+//! held (tokens, tiles and dice too) made 945 of it, but at about twice
+//! the rounds on mixed and thick piles (mixed 200 1 626, thick 52 2 444;
+//! the report's medians at 200: mixed 1.58 → 3.24 s, thick 3.48 → 6.17
+//! s), and no better on the mixed ones (mixed 100 170, mixed 200 297: its
+//! gain was on thick piles with ten or more items held, another draw of
+//! the same limit, side faces on side faces). Not kept either: feature
+//! rows for every pair (thick items too: thick 52 348, thick 100 295) and
+//! in the polish (mixed piles of 52, seed 1, 7 → 40 rounds); polishing a
+//! pile whose held items are frozen (fans of 100 74, thick 52 320, deals
+//! of 200 19); starting the second run from the first's state (as
+//! [`layout_believable_from`] would), not from scratch: as many rounds,
+//! 927 in all (with a second run for every pile), but fans of 200 25.
 //!
 //! An SLP that reaches its round bound unconverged takes two closing
 //! rounds with tiny trust regions ([`CLOSING_ROUNDS`]), so the contacts of
@@ -493,26 +498,27 @@ fn feature_at(fi: &Face, gj: &Face, v: Vec2) -> Option<Feature> {
     })
 }
 
-/// The vertical gap of a contact feature between the upper item (at its
-/// pose `pj`, its face's plane `plane_j`) and the lower item (`pi`,
-/// `plane_i`): of its material points, which move with the poses.
+/// The vertical gap of a contact feature between the upper item (its box
+/// corners in the world `world_j`, its face's plane `plane_j`) and the
+/// lower item (`world_i`, `plane_i`), both at one of their five poses
+/// ([`Faces::world`]): of its material points, which move with the poses.
 fn feature_gap(
     feature: Feature,
-    (local_j, pj, plane_j): (&[Vec3; 8], Pose3, Plane),
-    (local_i, pi, plane_i): (&[Vec3; 8], Pose3, Plane),
+    (world_j, plane_j): (&[Vec3; 8], Plane),
+    (world_i, plane_i): (&[Vec3; 8], Plane),
 ) -> Option<f64> {
     match feature {
         Feature::UpperCorner(c) => {
-            let p = pj.transform_point(local_j[c]);
+            let p = world_j[c];
             Some(p.y - plane_i.height_at(p.xz()))
         }
         Feature::LowerCorner(c) => {
-            let q = pi.transform_point(local_i[c]);
+            let q = world_i[c];
             Some(plane_j.height_at(q.xz()) - q.y)
         }
         Feature::Crossing((j0, j1), (i0, i1)) => {
-            let (a0, a1) = (pj.transform_point(local_j[j0]), pj.transform_point(local_j[j1]));
-            let (b0, b1) = (pi.transform_point(local_i[i0]), pi.transform_point(local_i[i1]));
+            let (a0, a1) = (world_j[j0], world_j[j1]);
+            let (b0, b1) = (world_i[i0], world_i[i1]);
             // a0 + s (a1 − a0) = b0 + t (b1 − b0) in (x, z).
             let (da, db, w) = (a1.xz() - a0.xz(), b1.xz() - b0.xz(), b0.xz() - a0.xz());
             let den = da.cross(db);
@@ -536,19 +542,15 @@ fn feature_gap(
 /// the fixed-point row also acts along the wrong face's normal (the upper
 /// face's, where a corner on a face is pushed along that face's normal).
 /// Used between two thin items in the plane phase only.
-#[allow(clippy::too_many_arguments)]
 fn pair_linear(
     fi: &Face,
     gj: &Face,
     v: Vec2,
-    (item_i, poses_i): (&Item, &[Pose3; 5]),
-    (item_j, poses_j): (&Item, &[Pose3; 5]),
+    world_i: &[[Vec3; 8]; 5],
+    world_j: &[[Vec3; 8]; 5],
 ) -> Option<(f64, [f64; 3], [f64; 3])> {
     let feature = feature_at(fi, gj, v)?;
-    let (local_i, local_j) = (item_i.bbox.corners(), item_j.bbox.corners());
-    let gap = |kj: usize, ki: usize| {
-        feature_gap(feature, (&local_j, poses_j[kj], gj.planes[kj]), (&local_i, poses_i[ki], fi.planes[ki]))
-    };
+    let gap = |kj: usize, ki: usize| feature_gap(feature, (&world_j[kj], gj.planes[kj]), (&world_i[ki], fi.planes[ki]));
     let g0 = gap(0, 0)?;
     let d = 2.0 * SLOPE_STEP;
     let gj_a = (gap(1, 0)? - gap(2, 0)?) / d;
@@ -579,6 +581,8 @@ struct Faces {
     tilt: f64,
     /// The item's poses at θ, a+δ, a−δ, b+δ, b−δ (its faces' planes').
     poses: [Pose3; 5],
+    /// Its box corners (`Box3::corners` order) at each of those poses.
+    world: [[Vec3; 8]; 5],
     /// Its rows carry vertical forces (the polish, module doc).
     vertical: bool,
     up: Vec<Face>,
@@ -597,7 +601,8 @@ fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
     ];
     let poses = thetas.map(|t| pose_of(item, t));
     let local = item.bbox.corners();
-    let world: [Vec3; 8] = local.map(|c| poses[0].transform_point(c));
+    let world5: [[Vec3; 8]; 5] = poses.map(|p| local.map(|c| p.transform_point(c)));
+    let world = world5[0];
     let mut up = Vec::new();
     let mut down = Vec::new();
     let vertical = vertical && is_thin(item);
@@ -644,7 +649,7 @@ fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
             }
         }
     }
-    Faces { tilt: poses[0].tilt(), poses, vertical, up, down, shadow: shadow_of(&world) }
+    Faces { tilt: poses[0].tilt(), poses, world: world5, vertical, up, down, shadow: shadow_of(&world) }
 }
 
 /// Convex hull of the projected corners, as a polygon.
@@ -860,11 +865,8 @@ fn build_rows(
                 // feature (`pair_linear`; the polish wants vertical forces
                 // there, module doc); its gap at the current poses is the
                 // fixed point's, to rounding.
-                let features = if features_between_thin {
-                    pair_linear(fi, gj, v, (&items[i], &fs[i].poses), (item, &fs[j].poses))
-                } else {
-                    None
-                };
+                let features =
+                    if features_between_thin { pair_linear(fi, gj, v, &fs[i].world, &fs[j].world) } else { None };
                 let (g_up, g_down) = features.map_or((gg, gf.map(|x| -x)), |(_, up, down)| (up, down));
                 rows.push(PileRow { up: j, down: Some(i), g_up, g_down, rhs: hf - hg });
                 kinds.push(RowKind::Pair { below: i, point: v, faces: (fi.id, gj.id) });
@@ -1221,11 +1223,12 @@ pub fn layout_believable_from(
     start: Option<&PileState>,
 ) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
     let first = run(items, config, start, true, RowModel::Features);
-    // A layout that ends with an item held by its trust bound is run again
-    // with the rows at fixed table points (module doc, Rows between cards);
-    // not one whose last LP was not solved (its multipliers are no forces,
-    // and a starved budget would only be spent twice).
-    if first.report.unsettled == 0 || !first.report.optimal {
+    // A pile of cards whose layout ends with an item held by its trust
+    // bound is run again with the rows at fixed table points (module doc,
+    // Rows between cards); not one whose last LP was not solved (its
+    // multipliers are no forces, and a starved budget would only be spent
+    // twice).
+    if first.report.unsettled == 0 || !first.report.optimal || !items.iter().all(is_thin) {
         return (first.poses, first.forces, first.report, first.state);
     }
     let second = run(items, config, start, true, RowModel::FixedPoints);
