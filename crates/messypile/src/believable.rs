@@ -17,10 +17,11 @@
 //! * **bounds**: a trust region on each slope.
 //!
 //! Heights of tilted faces are nonlinear in `θ`; each row is linearised at
-//! the current poses (central differences, step [`SLOPE_STEP`]; between two
-//! cards as the gap of the contact's feature — a corner over a face, or two
-//! edges crossing — whose material points move with the poses, where the
-//! gap at a fixed table point is wrong to first order: `pair_linear`) and the
+//! the current poses (central differences, step [`SLOPE_STEP`]; in a pile
+//! of cards as the gap of the contact's feature — a corner over a face, or
+//! two edges crossing — whose material points move with the poses, where
+//! the gap at a fixed table point is wrong to first order: `pair_linear`,
+//! Rows between cards below) and the
 //! linear program ([`crate::pile_lp`]) is solved again from the new poses
 //! until they stop changing (sequential linear programming, at most
 //! [`Config::max_iterations`](crate::Config) rounds; the layout reports
@@ -177,51 +178,50 @@
 //! pile of the deal, scatter, stack or fan families of 52 (seeds 1–3)
 //! restarts, nor any pile of the determinism corpus.
 //!
-//! **Rows between cards.** In the plane phase a row between two thin
-//! items is the gap of the contact's feature (`pair_linear`): a corner of
-//! one face over the other face, or an edge of one crossing an edge of the
-//! other, whose material points move with the poses. The gap at a fixed
-//! table point is exact only while both faces are planes over that point;
-//! a card's far corner moves sideways as the card tilts (its half-length
-//! times the sine of the tilt), and the gap under a moving corner changes
-//! by the faces' relative slope times that move, to first order in the
-//! step: the LP stepped corners into their neighbours, restoration lifted
-//! them out, the merit rose and the step was rejected (the report's fan of
-//! 100, k = 29: card 58 lifted by 5e-4 × each step, 26 rounds with it held
-//! by a bound and no polish, 42 cards out of equilibrium; with feature
-//! rows 9 rounds and none). A feature's gap is only piecewise smooth: on a
-//! card seesawing on an edge the feature switches between rounds, and the
-//! SLP can end with an item held by its bound (fan of 100, k = 14: card 25
-//! on card 24's edge, 74 cards out; none with fixed-point rows). So a pile
-//! of cards alone (every item thin) whose layout ends with an item held by
-//! a bound (its last LP solved) is run once more with every row at fixed
-//! table points (`RowModel`), and the run kept is the one whose polish was
-//! not reverted, then with fewer items held, then converged (the first on
-//! a tie; ranked by items held first, with a second run whenever a card
-//! was held, the fans of 200 below came out at 131: k = 7 kept a reverted
+//! **Rows between cards.** In a pile of cards alone (every item thin,
+//! [`THIN_ITEM_RATIO`]) a row of the plane phase is the gap of the
+//! contact's feature (`pair_linear`): a corner of one face over the other
+//! face, or an edge of one crossing an edge of the other, whose material
+//! points move with the poses. The gap at a fixed table point is exact
+//! only while both faces are planes over that point; a card's far corner
+//! moves sideways as the card tilts (its half-length times the sine of the
+//! tilt), and the gap under a moving corner changes by the faces' relative
+//! slope times that move, to first order in the step: the LP stepped
+//! corners into their neighbours, restoration lifted them out, the merit
+//! rose and the step was rejected (the report's fan of 100, k = 29: card
+//! 58 lifted by 5e-4 × each step, 26 rounds with it held by a bound and no
+//! polish, 42 cards out of equilibrium; with feature rows 9 rounds and
+//! none). A feature's gap is only piecewise smooth: on a card seesawing on
+//! an edge the feature switches between rounds, and the SLP can end with
+//! an item held by its bound (fan of 100, k = 14: card 25 on card 24's
+//! edge, 74 cards out; none with fixed-point rows). So a pile of cards
+//! whose layout ends with an item held by a bound (its last LP solved) is
+//! run once more with every row at fixed table points (`RowModel`), and
+//! the run kept is the one whose polish was not reverted, then with fewer
+//! items held, then converged (the first on a tie; ranked by items held
+//! first, the fans of 200 below came out at 131: k = 7 kept a reverted
 //! polish with 130 cards out over a run with one card held and 1 out).
 //! Measured with the exact-cone check, items out of equilibrium and not
-//! reported past friction on the report's seeds, fixed-point rows →
-//! feature rows → with the second run: fans of 100 (42 piles) 42 → 74 →
-//! 0, of 200 (8) 157 → 26 → 2; deals of 200 (34) 14 → 13 → 11; mixed
-//! piles of 52 (42) 1 → 1, of 100 (42) 191 → 167, of 200 (34) 322 → 286;
-//! thick piles of 10 (42) 10 → 11, of 52 (42) 280 → 305, of 100 (10)
-//! 222 → 224; in all 1 239 → 1 007. Rounds summed over those piles: fans
-//! of 100 414 → 367, of 200 245 → 334, deals of 200 439 → 708, mixed and
-//! thick within 12 % of before (mixed 200 887 → 900, thick 52 1 312 →
-//! 1 268, thick 100 301 → 361). A second run for every pile with an item
-//! held (tokens, tiles and dice too) made 945 of it, but at about twice
-//! the rounds on mixed and thick piles (mixed 200 1 626, thick 52 2 444;
-//! the report's medians at 200: mixed 1.58 → 3.24 s, thick 3.48 → 6.17
-//! s), and no better on the mixed ones (mixed 100 170, mixed 200 297: its
-//! gain was on thick piles with ten or more items held, another draw of
-//! the same limit, side faces on side faces). Not kept either: feature
-//! rows for every pair (thick items too: thick 52 348, thick 100 295) and
-//! in the polish (mixed piles of 52, seed 1, 7 → 40 rounds); polishing a
-//! pile whose held items are frozen (fans of 100 74, thick 52 320, deals
-//! of 200 19); starting the second run from the first's state (as
-//! [`layout_believable_from`] would), not from scratch: as many rounds,
-//! 927 in all (with a second run for every pile), but fans of 200 25.
+//! reported past friction on the report's seeds, fixed-point rows → with
+//! features and the second run: fans of 100 (42 piles) 42 → 0, of 200 (8)
+//! 157 → 2; deals of 200 (34) 14 → 11; rounds summed over those piles 414
+//! → 367, 245 → 334, 439 → 708. In piles with thick items too (tiles,
+//! tokens, dice) feature rows between their cards helped the mixed family
+//! and cost the thick one, and a second run there doubled the rounds: over
+//! the report's seeds, feature rows alone: mixed 100 (42 piles) 191 → 167,
+//! mixed 200 (34) 322 → 286, thick 52 (42) 280 → 305, thick 100 (the
+//! report's 42 piles) 943 → 987, and a mixed pile of 52 (seed 2) ended at
+//! the round bound with a token held; with a second run for every pile
+//! with an item held, mixed 100 170, mixed 200 297, thick 52 275, thick
+//! 100 (10 piles) 222 → 179, at about twice the rounds (mixed 200 887 →
+//! 1 626, thick 52 1 312 → 2 444; the report's medians at 200: mixed 1.58
+//! → 3.24 s, thick 3.48 → 6.17 s). Neither is kept. Not kept either:
+//! feature rows for every pair (thick items too: thick 52 348, thick 100
+//! 295) and in the polish (mixed piles of 52, seed 1, 7 → 40 rounds);
+//! polishing a pile whose held items are frozen (fans of 100 74, thick 52
+//! 320, deals of 200 19); starting the second run from the first's state
+//! (as [`layout_believable_from`] would), not from scratch: as many
+//! rounds, and fans of 200 25.
 //!
 //! An SLP that reaches its round bound unconverged takes two closing
 //! rounds with tiny trust regions ([`CLOSING_ROUNDS`]), so the contacts of
@@ -541,7 +541,7 @@ fn feature_gap(
 /// Why, and what it measured: module doc, Rows between cards. As a force,
 /// the fixed-point row also acts along the wrong face's normal (the upper
 /// face's, where a corner on a face is pushed along that face's normal).
-/// Used between two thin items in the plane phase only.
+/// Used in the plane phase of piles of thin items alone.
 fn pair_linear(
     fi: &Face,
     gj: &Face,
@@ -1222,13 +1222,16 @@ pub fn layout_believable_from(
     config: &Config,
     start: Option<&PileState>,
 ) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
-    let first = run(items, config, start, true, RowModel::Features);
+    // Feature rows only where they were measured to help: piles of cards
+    // alone (module doc, Rows between cards).
+    let cards = items.iter().all(is_thin);
+    let first = run(items, config, start, true, if cards { RowModel::Features } else { RowModel::FixedPoints });
     // A pile of cards whose layout ends with an item held by its trust
     // bound is run again with the rows at fixed table points (module doc,
     // Rows between cards); not one whose last LP was not solved (its
     // multipliers are no forces, and a starved budget would only be spent
     // twice).
-    if first.report.unsettled == 0 || !first.report.optimal || !items.iter().all(is_thin) {
+    if !cards || first.report.unsettled == 0 || !first.report.optimal {
         return (first.poses, first.forces, first.report, first.state);
     }
     let second = run(items, config, start, true, RowModel::FixedPoints);

@@ -167,8 +167,9 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-// Session 12: rows between cards follow the contact's feature in the plane
-// phase (`pair_linear`), other steps (was 0x2617_9cfc_2a15_041f).
+// Session 12: in piles of cards alone, rows between cards follow the
+// contact's feature in the plane phase (`pair_linear`), other steps; piles
+// with thick items unchanged (was 0x2617_9cfc_2a15_041f).
 // Session 11: the polish starts once a plane step is below
 // `POLISH_START_STEP` (1e-4), without a round that only confirms the plane
 // optimum: the polished piles' last bits change (was 0x8dcf_22c1_eeea_9cc7).
@@ -176,7 +177,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0x3159_fff9_4008_193c;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x83e4_81d4_6e83_bb8d;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -312,32 +313,13 @@ fn fuzz_tiny_item_wedged_under_a_tilted_block() {
 /// not got — see the README.)
 #[test]
 fn card_piles_come_to_rest_on_contacts_alone() {
-    for family in [Family::Deal, Family::Scatter, Family::Stack, Family::Fan] {
+    for family in [Family::Deal, Family::Scatter, Family::Stack, Family::Fan, Family::Mixed] {
         for seed in [1, 2] {
             let out = layout(family.generate(52, seed), &Config::with_mode(Mode::Believable)).unwrap();
             let r = out.report.unwrap();
             assert_eq!(r.unsettled, 0, "{} seed {seed}: {r:?}", family.name());
         }
     }
-}
-
-/// Mixed piles of 52 (cards, tiles and tokens) end with every item in
-/// equilibrium; seed 1 also with every item held by contacts alone. Seed 2
-/// does not: since the rows between cards follow their contact's feature
-/// (`believable.rs`, module doc, Rows between cards) its SLP reaches the
-/// round bound with a token held by its trust bound (`unsettled` 1, with
-/// fixed-point rows 0), though the exact-cone check finds no item out of
-/// equilibrium; a pile with a thick item is not run again with fixed-point
-/// rows (that doubled the rounds of mixed and thick piles for no gain on
-/// the mixed ones: module doc).
-#[test]
-fn mixed_piles_of_52_come_to_rest() {
-    for seed in [1, 2] {
-        let items = Family::Mixed.generate(52, seed);
-        assert_eq!(out_not_past_friction(&items), Vec::<usize>::new(), "seed {seed}");
-    }
-    let out = layout(Family::Mixed.generate(52, 1), &Config::with_mode(Mode::Believable)).unwrap();
-    assert_eq!(out.report.unwrap().unsettled, 0);
 }
 
 /// Items out of equilibrium (the exact-cone check) and not reported past
