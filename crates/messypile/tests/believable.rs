@@ -322,13 +322,19 @@ fn card_piles_come_to_rest_on_contacts_alone() {
     }
 }
 
-/// Items out of equilibrium (the exact-cone check) and not reported past
-/// friction.
-fn out_not_past_friction(items: &[Item]) -> Vec<usize> {
-    let out = layout(items.to_vec(), &Config::with_mode(Mode::Believable)).unwrap();
+/// Lays out a fan of 100 cards and asserts that its SLP converged with no
+/// item held by a trust bound and that every card is in equilibrium (the
+/// exact-cone check) or reported past friction.
+fn assert_fan_of_100_comes_to_rest(seed: u64) {
+    let items = Family::Fan.generate(100, seed);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let r = out.report.clone().unwrap();
+    assert!(r.converged && r.unsettled == 0, "{r:?}");
     let poses: Vec<Pose3> = out.poses().collect();
-    let e = equilibrium(items, &poses, EquilibriumParams::default());
-    e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect()
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    let out_not_past: Vec<usize> =
+        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
+    assert_eq!(out_not_past, Vec::<usize>::new());
 }
 
 /// The report's fan of 100 cards k = 29 (seed (1 + 29) · 0x9E3779B9 + 100):
@@ -340,11 +346,7 @@ fn out_not_past_friction(items: &[Item]) -> Vec<usize> {
 /// rounds, none out.
 #[test]
 fn fan_of_100_cards_k29_corner_rows_follow_the_corner() {
-    let items = Family::Fan.generate(100, 30 * 0x9E37_79B9 + 100);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let r = out.report.unwrap();
-    assert!(r.converged && r.unsettled == 0, "{r:?}");
-    assert_eq!(out_not_past_friction(&items), Vec::<usize>::new());
+    assert_fan_of_100_comes_to_rest(30 * 0x9E37_79B9 + 100);
 }
 
 /// The report's fan of 100 cards k = 14 (seed 15 · 0x9E3779B9 + 100): with
@@ -355,11 +357,7 @@ fn fan_of_100_cards_k29_corner_rows_follow_the_corner() {
 /// Rows between cards).
 #[test]
 fn fan_of_100_cards_k14_seesaw_on_an_edge_falls_back_to_fixed_points() {
-    let items = Family::Fan.generate(100, 15 * 0x9E37_79B9 + 100);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let r = out.report.unwrap();
-    assert!(r.converged && r.unsettled == 0, "{r:?}");
-    assert_eq!(out_not_past_friction(&items), Vec::<usize>::new());
+    assert_fan_of_100_comes_to_rest(15 * 0x9E37_79B9 + 100);
 }
 
 /// A 52-card fan (`Family::Fan`, seed 4): the frictionless optimum left 51
