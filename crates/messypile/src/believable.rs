@@ -205,7 +205,9 @@
 //! reported past friction on the report's seeds, fixed-point rows → with
 //! features and the second run: fans of 100 (42 piles) 42 → 0, of 200 (8)
 //! 157 → 2; deals of 200 (34) 14 → 11; rounds summed over those piles 414
-//! → 367, 245 → 334, 439 → 708. In piles with thick items too (tiles,
+//! → 367, 245 → 334, 439 → 708. The price is in the LP too: some fans'
+//! LPs grow far harder (the report's fan of 200, k = 6: 2 588 → 48 565
+//! exchanges over its rounds, 1.3 → 16 s; not traced yet). In piles with thick items too (tiles,
 //! tokens, dice) feature rows between their cards helped the mixed family
 //! and cost the thick one, and a second run there doubled the rounds: over
 //! the report's seeds, feature rows alone: mixed 100 (42 piles) 191 → 167,
