@@ -18,10 +18,10 @@
 //!
 //! Heights of tilted faces are nonlinear in `θ`; each row is linearised at
 //! the current poses (central differences, step [`SLOPE_STEP`]; in a pile
-//! of cards, at a corner of one face over the other, as the gap of that
-//! corner, which moves with the poses, where the gap at a fixed table point
-//! is wrong to first order: `pair_linear`, Rows between cards below) and
-//! the
+//! of cards as the gap of the contact's feature — a corner over a face, or
+//! two edges crossing — whose material points move with the poses, where
+//! the gap at a fixed table point is wrong to first order: `pair_linear`,
+//! Rows between cards below) and the
 //! linear program ([`crate::pile_lp`]) is solved again from the new poses
 //! until they stop changing (sequential linear programming, at most
 //! [`Config::max_iterations`](crate::Config) rounds; the layout reports
@@ -179,9 +179,10 @@
 //! restarts, nor any pile of the determinism corpus.
 //!
 //! **Rows between cards.** In a pile of cards alone (every item thin,
-//! [`THIN_ITEM_RATIO`]) a row of the plane phase at a corner of one face
-//! over the other is the gap of that corner (`pair_linear`), a material
-//! point that moves with the poses. The gap at a fixed table point is exact
+//! [`THIN_ITEM_RATIO`]) a row of the plane phase is the gap of the
+//! contact's feature (`pair_linear`): a corner of one face over the other
+//! face, or an edge of one crossing an edge of the other, whose material
+//! points move with the poses. The gap at a fixed table point is exact
 //! only while both faces are planes over that point; a card's far corner
 //! moves sideways as the card tilts (its half-length times the sine of the
 //! tilt), and the gap under a moving corner changes by the faces' relative
@@ -189,43 +190,44 @@
 //! corners into their neighbours, restoration lifted them out, the merit
 //! rose and the step was rejected (the report's fan of 100, k = 29: card
 //! 58 lifted by 5e-4 × each step, 26 rounds with it held by a bound and no
-//! polish, 42 cards out of equilibrium; with corner rows 10 rounds and
-//! none). Where an edge of one face crosses an edge of the other the row
-//! keeps the fixed point: the crossing's gap (of the two edges' points
-//! that meet) was tried too, and it let a card seesaw on an edge, the
-//! crossing switching between rounds (fan of 100, k = 14: 74 cards out,
-//! card 25 held by its bound) and made some LPs far harder (the report's
-//! fan of 200, k = 6: 2 588 → 48 565 exchanges, 1.3 → 16 s). A pile of
-//! cards whose layout still ends with an item held by a bound (its last LP
-//! solved) is run once more with every row at fixed table points
-//! (`RowModel`), and the run kept is the one whose polish was not
-//! reverted, then with fewer items held, then converged (the first on a
-//! tie; ranked by items held first, the fans of 200 came out at 131 with
-//! crossing rows: k = 7 kept a reverted polish with 130 cards out over a
-//! run with one card held and 1 out). Measured with the exact-cone check,
-//! items out of equilibrium and not reported past friction on the report's
-//! seeds, fixed-point rows → corner rows (with the second run): fans of
-//! 100 (42 piles) 42 → 0, of 200 (8) 157 → 1, deals of 200 (34) 14 → 5;
-//! rounds summed over those piles 414 → 399, 245 → 335, 439 → 564 (worst
-//! 26 → 17, 40 → 69, 40 → 52); with crossing rows as well: 0, 2, 11.
-//!
-//! In piles with thick items too (tiles, tokens, dice) the rows keep the
-//! fixed points. Measured with crossing rows as well as corner rows (over
-//! the report's seeds): feature rows between their cards helped the mixed
-//! family and cost the thick one — mixed 100 (42 piles) 191 → 167, mixed
-//! 200 (34) 322 → 286, thick 52 (42) 280 → 305, thick 100 (the report's 42
-//! piles) 943 → 987, and a mixed pile of 52 (seed 2) ended at the round
-//! bound with a token held; with a second run for every pile with an item
-//! held, mixed 100 170, mixed 200 297, thick 52 275, thick 100 (10 piles)
-//! 222 → 179, at about twice the rounds (mixed 200 887 → 1 626, thick 52
-//! 1 312 → 2 444; the report's medians at 200: mixed 1.58 → 3.24 s, thick
-//! 3.48 → 6.17 s). Corner rows alone were not tried on those piles. Not
-//! kept either: feature rows for every pair (thick items too: thick 52
-//! 348, thick 100 295) and in the polish (mixed piles of 52, seed 1, 7 →
-//! 40 rounds); polishing a pile whose held items are frozen (fans of 100
-//! 74, thick 52 320, deals of 200 19); starting the second run from the
-//! first's state (as [`layout_believable_from`] would), not from scratch:
-//! as many rounds, and fans of 200 25.
+//! polish, 42 cards out of equilibrium; with feature rows 9 rounds and
+//! none). A feature's gap is only piecewise smooth: on a card seesawing on
+//! an edge the feature switches between rounds, and the SLP can end with
+//! an item held by its bound (fan of 100, k = 14: card 25 on card 24's
+//! edge, 74 cards out; none with fixed-point rows). So a pile of cards
+//! whose layout ends with an item held by a bound (its last LP solved) is
+//! run once more with every row at fixed table points (`RowModel`), and
+//! the run kept is the one whose polish was not reverted, then with fewer
+//! items held, then converged (the first on a tie; ranked by items held
+//! first, the fans of 200 below came out at 131: k = 7 kept a reverted
+//! polish with 130 cards out over a run with one card held and 1 out).
+//! Measured with the exact-cone check, items out of equilibrium and not
+//! reported past friction on the report's seeds, fixed-point rows → with
+//! features and the second run: fans of 100 (42 piles) 42 → 0, of 200 (8)
+//! 157 → 2; deals of 200 (34) 14 → 11; rounds summed over those piles 414
+//! → 367, 245 → 334, 439 → 708. The price is in the LP too: some fans'
+//! LPs grow far harder (the report's fan of 200, k = 6: 2 588 → 48 565
+//! exchanges over its rounds, 1.3 → 16 s: the rows at edge crossings —
+//! with corner rows only, 2 537 exchanges and 1.2 s). Corner rows only
+//! (crossings at fixed points) were measured and not kept: fans of 100 0,
+//! of 200 (8 piles) 1, deals of 200 (34) 5, but over the report's 34 fans
+//! of 200, 154 items out and not past friction against 4. In piles with thick items too (tiles,
+//! tokens, dice) feature rows between their cards helped the mixed family
+//! and cost the thick one, and a second run there doubled the rounds: over
+//! the report's seeds, feature rows alone: mixed 100 (42 piles) 191 → 167,
+//! mixed 200 (34) 322 → 286, thick 52 (42) 280 → 305, thick 100 (the
+//! report's 42 piles) 943 → 987, and a mixed pile of 52 (seed 2) ended at
+//! the round bound with a token held; with a second run for every pile
+//! with an item held, mixed 100 170, mixed 200 297, thick 52 275, thick
+//! 100 (10 piles) 222 → 179, at about twice the rounds (mixed 200 887 →
+//! 1 626, thick 52 1 312 → 2 444; the report's medians at 200: mixed 1.58
+//! → 3.24 s, thick 3.48 → 6.17 s). Neither is kept. Not kept either:
+//! feature rows for every pair (thick items too: thick 52 348, thick 100
+//! 295) and in the polish (mixed piles of 52, seed 1, 7 → 40 rounds);
+//! polishing a pile whose held items are frozen (fans of 100 74, thick 52
+//! 320, deals of 200 19); starting the second run from the first's state
+//! (as [`layout_believable_from`] would), not from scratch: as many
+//! rounds, and fans of 200 25.
 //!
 //! An SLP that reaches its round bound unconverged takes two closing
 //! rounds with tiny trust regions ([`CLOSING_ROUNDS`]), so the contacts of
@@ -462,6 +464,9 @@ enum Feature {
     UpperCorner(usize),
     /// A corner of the lower item's upper face, under the upper item's face.
     LowerCorner(usize),
+    /// Where an edge of the upper face (its two box corners) crosses an
+    /// edge of the lower face, seen from above.
+    Crossing((usize, usize), (usize, usize)),
 }
 
 /// Cell corners this close to a face corner are that corner, metres
@@ -470,7 +475,7 @@ enum Feature {
 const FEATURE_MATCH_M: f64 = 1e-12;
 
 /// The feature at cell corner `v` of the upper face `gj` over the lower
-/// face `fi`: a corner of either face, or `None` (an edge crossing).
+/// face `fi` (`None` when `v` is none of them within reach: rounding).
 fn feature_at(fi: &Face, gj: &Face, v: Vec2) -> Option<Feature> {
     let near = |p: Vec2| (p - v).length_squared() <= FEATURE_MATCH_M * FEATURE_MATCH_M;
     if let Some(k) = gj.poly.corners().iter().position(|&p| near(p)) {
@@ -479,10 +484,24 @@ fn feature_at(fi: &Face, gj: &Face, v: Vec2) -> Option<Feature> {
     if let Some(k) = fi.poly.corners().iter().position(|&p| near(p)) {
         return Some(Feature::LowerCorner(fi.corners[k]));
     }
-    // Where an edge of one crosses an edge of the other the row keeps the
-    // fixed point (module doc, Rows between cards: crossing features made
-    // the LPs of fans far harder and let a card seesaw).
-    None
+    // The pair of edges that pass nearest to v.
+    let off = |poly: &ConvexPolygon, k: usize| {
+        let c = poly.corners();
+        let (a, b) = (c[k], c[(k + 1) % c.len()]);
+        let d = b - a;
+        let len2 = d.length_squared();
+        if !(len2 > 0.0) {
+            return f64::INFINITY;
+        }
+        ((v - a).cross(d)).abs() / len2.sqrt()
+    };
+    let best = |poly: &ConvexPolygon| (0..poly.len()).map(|k| (k, off(poly, k))).min_by(|a, b| a.1.total_cmp(&b.1));
+    let (kj, dj) = best(&gj.poly)?;
+    let (ki, di) = best(&fi.poly)?;
+    (dj.max(di) <= 1e-9).then(|| {
+        let edge = |f: &Face, k: usize| (f.corners[k], f.corners[(k + 1) % 4]);
+        Feature::Crossing(edge(gj, kj), edge(fi, ki))
+    })
 }
 
 /// The vertical gap of a contact feature between the upper item (its box
@@ -493,25 +512,37 @@ fn feature_gap(
     feature: Feature,
     (world_j, plane_j): (&[Vec3; 8], Plane),
     (world_i, plane_i): (&[Vec3; 8], Plane),
-) -> f64 {
+) -> Option<f64> {
     match feature {
         Feature::UpperCorner(c) => {
             let p = world_j[c];
-            p.y - plane_i.height_at(p.xz())
+            Some(p.y - plane_i.height_at(p.xz()))
         }
         Feature::LowerCorner(c) => {
             let q = world_i[c];
-            plane_j.height_at(q.xz()) - q.y
+            Some(plane_j.height_at(q.xz()) - q.y)
+        }
+        Feature::Crossing((j0, j1), (i0, i1)) => {
+            let (a0, a1) = (world_j[j0], world_j[j1]);
+            let (b0, b1) = (world_i[i0], world_i[i1]);
+            // a0 + s (a1 − a0) = b0 + t (b1 − b0) in (x, z).
+            let (da, db, w) = (a1.xz() - a0.xz(), b1.xz() - b0.xz(), b0.xz() - a0.xz());
+            let den = da.cross(db);
+            if !(den.abs() > 1e-12 * da.length() * db.length()) {
+                return None;
+            }
+            let (s, t) = (w.cross(db) / den, w.cross(da) / den);
+            Some((a0.y + s * (a1.y - a0.y)) - (b0.y + t * (b1.y - b0.y)))
         }
     }
 }
 
 /// The row "upper face `gj` of item `j` on or above lower face `fi` of item
 /// `i`" at cell corner `v`, linearised as the gap of the contact's feature
-/// ([`feature_at`]): a corner of one face over the other's face. Returns
-/// `(gap, ∂gap/∂θ_j, ∂gap/∂θ_i)`, or `None` where `v` is no corner (an
-/// edge crossing) or a gap is not finite (the caller then uses the gap at
-/// the fixed table point `v`).
+/// ([`feature_at`]): a corner of one face over the other's face, or two
+/// edges crossing. Returns `(gap, ∂gap/∂θ_j, ∂gap/∂θ_i)`, or `None` when
+/// the feature cannot be told (the caller then uses the gap at the fixed
+/// table point `v`).
 ///
 /// Why, and what it measured: module doc, Rows between cards. As a force,
 /// the fixed-point row also acts along the wrong face's normal (the upper
@@ -526,12 +557,12 @@ fn pair_linear(
 ) -> Option<(f64, [f64; 3], [f64; 3])> {
     let feature = feature_at(fi, gj, v)?;
     let gap = |kj: usize, ki: usize| feature_gap(feature, (&world_j[kj], gj.planes[kj]), (&world_i[ki], fi.planes[ki]));
-    let g0 = gap(0, 0);
+    let g0 = gap(0, 0)?;
     let d = 2.0 * SLOPE_STEP;
-    let gj_a = (gap(1, 0) - gap(2, 0)) / d;
-    let gj_b = (gap(3, 0) - gap(4, 0)) / d;
-    let gi_a = (gap(0, 1) - gap(0, 2)) / d;
-    let gi_b = (gap(0, 3) - gap(0, 4)) / d;
+    let gj_a = (gap(1, 0)? - gap(2, 0)?) / d;
+    let gj_b = (gap(3, 0)? - gap(4, 0)?) / d;
+    let gi_a = (gap(0, 1)? - gap(0, 2)?) / d;
+    let gi_b = (gap(0, 3)? - gap(0, 4)?) / d;
     let all = [g0, gj_a, gj_b, gi_a, gi_b];
     all.iter().all(|x| x.is_finite()).then_some((g0, [gj_a, gj_b, 1.0], [gi_a, gi_b, -1.0]))
 }

@@ -167,9 +167,9 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-// Session 12: in piles of cards alone, rows at a corner of one card over
-// another follow the corner in the plane phase (`pair_linear`), other
-// steps; piles with thick items unchanged (was 0x2617_9cfc_2a15_041f).
+// Session 12: in piles of cards alone, rows between cards follow the
+// contact's feature in the plane phase (`pair_linear`), other steps; piles
+// with thick items unchanged (was 0x2617_9cfc_2a15_041f).
 // Session 11: the polish starts once a plane step is below
 // `POLISH_START_STEP` (1e-4), without a round that only confirms the plane
 // optimum: the polished piles' last bits change (was 0x8dcf_22c1_eeea_9cc7).
@@ -177,7 +177,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0xf052_5847_a089_51dd;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x83e4_81d4_6e83_bb8d;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -342,7 +342,7 @@ fn assert_fan_of_100_comes_to_rest(seed: u64) {
 /// over card 41's top moved sideways as it tilted, restoration lifted it by
 /// 5e-4 × each step's size, every such step was rejected, and the SLP ran
 /// its 26 rounds with card 58 held by a trust bound, unpolished: 42 cards
-/// out of equilibrium. Rows that follow the corner (`pair_linear`): 10
+/// out of equilibrium. Rows that follow the corner (`pair_linear`): 9
 /// rounds, none out.
 #[test]
 fn fan_of_100_cards_k29_corner_rows_follow_the_corner() {
@@ -350,13 +350,13 @@ fn fan_of_100_cards_k29_corner_rows_follow_the_corner() {
 }
 
 /// The report's fan of 100 cards k = 14 (seed 15 · 0x9E3779B9 + 100): with
-/// rows that followed edge crossings as well as corners, card 25 seesawed
-/// on card 24's edge, the crossing under it switching between rounds, and
-/// ended its 26 rounds held by its trust bound: the pile was not polished
-/// and 74 cards were out of equilibrium. Crossings keep fixed-point rows
-/// (module doc, Rows between cards): 12 rounds, none out.
+/// feature rows card 25 seesawed on card 24's edge, the feature under it
+/// switching between rounds, and ended its 26 rounds held by its trust
+/// bound: the pile was not polished and 74 cards were out of equilibrium
+/// (none with fixed-point rows, which the layout then runs: module doc,
+/// Rows between cards).
 #[test]
-fn fan_of_100_cards_k14_edge_crossings_keep_fixed_point_rows() {
+fn fan_of_100_cards_k14_seesaw_on_an_edge_falls_back_to_fixed_points() {
     assert_fan_of_100_comes_to_rest(15 * 0x9E37_79B9 + 100);
 }
 
