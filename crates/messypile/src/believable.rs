@@ -540,7 +540,7 @@ fn feature_gap(
 /// The row "upper face `gj` of item `j` on or above lower face `fi` of item
 /// `i`" at cell corner `v`, linearised as the gap of the contact's feature
 /// ([`feature_at`]): a corner of one face over the other's face, or two
-/// edges crossing. Returns `(gap, ∂gap/∂θ_j, ∂gap/∂θ_i)`, or `None` when
+/// edges crossing. Returns `(∂gap/∂θ_j, ∂gap/∂θ_i)`, or `None` when
 /// the feature cannot be told (the caller then uses the gap at the fixed
 /// table point `v`).
 ///
@@ -554,7 +554,7 @@ fn pair_linear(
     v: Vec2,
     world_i: &[[Vec3; 8]; 5],
     world_j: &[[Vec3; 8]; 5],
-) -> Option<(f64, [f64; 3], [f64; 3])> {
+) -> Option<([f64; 3], [f64; 3])> {
     let feature = feature_at(fi, gj, v)?;
     let gap = |kj: usize, ki: usize| feature_gap(feature, (&world_j[kj], gj.planes[kj]), (&world_i[ki], fi.planes[ki]));
     let g0 = gap(0, 0)?;
@@ -564,7 +564,10 @@ fn pair_linear(
     let gi_a = (gap(0, 1)? - gap(0, 2)?) / d;
     let gi_b = (gap(0, 3)? - gap(0, 4)?) / d;
     let all = [g0, gj_a, gj_b, gi_a, gi_b];
-    all.iter().all(|x| x.is_finite()).then_some((g0, [gj_a, gj_b, 1.0], [gi_a, gi_b, -1.0]))
+    // (The gap itself is the fixed point's, to rounding: the caller's
+    // right-hand side; it is computed to refuse a feature it is not finite
+    // for.)
+    all.iter().all(|x| x.is_finite()).then_some(([gj_a, gj_b, 1.0], [gi_a, gi_b, -1.0]))
 }
 
 /// The 6 faces of a box: (local axis, sign). Their corners: bit patterns of
@@ -587,7 +590,8 @@ struct Faces {
     tilt: f64,
     /// The item's poses at θ, a+δ, a−δ, b+δ, b−δ (its faces' planes').
     poses: [Pose3; 5],
-    /// Its box corners (`Box3::corners` order) at each of those poses.
+    /// Its box corners (`Box3::corners` order) at each of those poses (at
+    /// the first only, copied, unless its rows follow features).
     world: [[Vec3; 8]; 5],
     /// Its rows carry vertical forces (the polish, module doc).
     vertical: bool,
@@ -597,7 +601,7 @@ struct Faces {
     shadow: Option<ConvexPolygon>,
 }
 
-fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
+fn faces(item: &Item, th: Theta, vertical: bool, corners_at_all_poses: bool) -> Faces {
     let thetas = [
         th,
         [th[0] + SLOPE_STEP, th[1], th[2]],
@@ -607,8 +611,13 @@ fn faces(item: &Item, th: Theta, vertical: bool) -> Faces {
     ];
     let poses = thetas.map(|t| pose_of(item, t));
     let local = item.bbox.corners();
-    let world5: [[Vec3; 8]; 5] = poses.map(|p| local.map(|c| p.transform_point(c)));
-    let world = world5[0];
+    let world: [Vec3; 8] = local.map(|c| poses[0].transform_point(c));
+    let mut world5 = [world; 5];
+    if corners_at_all_poses {
+        for (w, p) in world5.iter_mut().zip(&poses).skip(1) {
+            *w = local.map(|c| p.transform_point(c));
+        }
+    }
     let mut up = Vec::new();
     let mut down = Vec::new();
     let vertical = vertical && is_thin(item);
@@ -787,7 +796,10 @@ fn build_rows(
 ) {
     rows.clear();
     kinds.clear();
-    let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t, vertical)).collect();
+    // Feature rows (plane phase of a pile of cards, module doc) read every
+    // box corner at all five poses; other rows only at the current one.
+    let features = features && !vertical;
+    let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t, vertical, features)).collect();
     // Candidate pairs: overlapping bounds of the shadows.
     // Heights do not matter for "overlap in the table plane": the boxes'
     // bounds in x and z, streamed most recent first by a grid (memory O(N);
@@ -858,7 +870,6 @@ fn build_rows(
             // item can rest on a sliver of a larger one.
             let touched =
                 uncovered.iter().zip(&uncovered_bounds).any(|(p, b)| near(b) && p.intersection(&si).is_some());
-            let features_between_thin = features && !vertical && is_thin(&items[i]) && is_thin(item);
             // Row "j's face gj on or above i's face fi at v".
             let push_pair_row = |fi: &Face, gj: &Face, v: Vec2, rows: &mut Vec<PileRow>, kinds: &mut Vec<RowKind>| {
                 // Vertical forces only between two thin items: a row whose
@@ -871,9 +882,8 @@ fn build_rows(
                 // feature (`pair_linear`; the polish wants vertical forces
                 // there, module doc); its gap at the current poses is the
                 // fixed point's, to rounding.
-                let features =
-                    if features_between_thin { pair_linear(fi, gj, v, &fs[i].world, &fs[j].world) } else { None };
-                let (g_up, g_down) = features.map_or((gg, gf.map(|x| -x)), |(_, up, down)| (up, down));
+                let gradients = if features { pair_linear(fi, gj, v, &fs[i].world, &fs[j].world) } else { None };
+                let (g_up, g_down) = gradients.unwrap_or((gg, gf.map(|x| -x)));
                 rows.push(PileRow { up: j, down: Some(i), g_up, g_down, rhs: hf - hg });
                 kinds.push(RowKind::Pair { below: i, point: v, faces: (fi.id, gj.id) });
             };
