@@ -211,7 +211,17 @@
 //! with corner rows only, 2 537 exchanges and 1.2 s). Corner rows only
 //! (crossings at fixed points) were measured and not kept: fans of 100 0,
 //! of 200 (8 piles) 1, deals of 200 (34) 5, but over the report's 34 fans
-//! of 200, 154 items out and not past friction against 4. In piles with thick items too (tiles,
+//! of 200, 154 items out and not past friction against 4. What made the
+//! crossings costly is the nearly parallel ones: where two edges cross at
+//! a small angle their crossing slides along them 1 / sin faster than the
+//! edges move, so its row is exact over no useful step and badly scaled;
+//! those keep the fixed point's row ([`CROSSING_MIN_SINE`], 0.05, about
+//! 2.9°). Measured: the fan of 200 k = 6 48 565 → 933 exchanges (16.4 →
+//! 0.57 s); over the report's seeds, items out and not past friction, fans
+//! of 200 (34 piles) 4 → 4 (out in all 159 → 164), deals of 200 (34) 11 →
+//! 10, fans of 100 (42) 0 → 0, and the report's median fan of 200 3.31 →
+//! 2.39 s. With the bound at 0.02 those counts read 4, 11 and 0; at 0.15,
+//! 8, 9 and 0. In piles with thick items too (tiles,
 //! tokens, dice) feature rows between their cards helped the mixed family
 //! and cost the thick one, and a second run there doubled the rounds: over
 //! the report's seeds, feature rows alone: mixed 100 (42 piles) 191 → 167,
@@ -474,6 +484,14 @@ enum Feature {
 /// the rest are edge crossings).
 const FEATURE_MATCH_M: f64 = 1e-12;
 
+/// Between two cards, an edge crossing an edge at an angle whose sine is
+/// below this (about 2.9°) keeps the row at the fixed table point, not the
+/// crossing's: the crossing of nearly parallel edges slides along them
+/// 1 / sin faster than they move, so its linearisation holds over no
+/// useful step and its row is badly scaled (module doc, Rows between
+/// cards, has the measurements).
+pub const CROSSING_MIN_SINE: f64 = 0.05;
+
 /// The feature at cell corner `v` of the upper face `gj` over the lower
 /// face `fi` (`None` when `v` is none of them within reach: rounding).
 fn feature_at(fi: &Face, gj: &Face, v: Vec2) -> Option<Feature> {
@@ -556,6 +574,15 @@ fn pair_linear(
     world_j: &[[Vec3; 8]; 5],
 ) -> Option<([f64; 3], [f64; 3])> {
     let feature = feature_at(fi, gj, v)?;
+    if let Feature::Crossing((j0, j1), (i0, i1)) = feature {
+        // Nearly parallel edges: their crossing slides 1 / sin faster than
+        // the edges move, so its linearisation holds over no useful step
+        // (module doc, Rows between cards); the fixed point's row stands.
+        let (da, db) = (world_j[0][j1].xz() - world_j[0][j0].xz(), world_i[0][i1].xz() - world_i[0][i0].xz());
+        if !(da.cross(db).abs() >= CROSSING_MIN_SINE * da.length() * db.length()) {
+            return None;
+        }
+    }
     let gap = |kj: usize, ki: usize| feature_gap(feature, (&world_j[kj], gj.planes[kj]), (&world_i[ki], fi.planes[ki]));
     let g0 = gap(0, 0)?;
     let d = 2.0 * SLOPE_STEP;

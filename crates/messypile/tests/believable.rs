@@ -167,6 +167,8 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+// Session 13: edges that cross at a sine below `CROSSING_MIN_SINE` (0.05)
+// keep the fixed point's row; card piles only (was 0x83e4_81d4_6e83_bb8d).
 // Session 12: in piles of cards alone, rows between cards follow the
 // contact's feature in the plane phase (`pair_linear`), other steps; piles
 // with thick items unchanged (was 0x2617_9cfc_2a15_041f).
@@ -177,7 +179,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0x83e4_81d4_6e83_bb8d;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x707c_33e2_7d14_e62a;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
