@@ -76,6 +76,22 @@
 //! the plane phase does) left 0 of the 200-card deals' items out but 278
 //! of the fans'; no rule measured was best on both.
 //!
+//! **The polish's tail.** Once its LPs make no exchange, the polish keeps
+//! one active set, and the poses it seeks are the root of those rows'
+//! gaps; but its rows have the gradients of vertical forces, not of the
+//! gaps, so each round is a Newton step with another Jacobian, and the
+//! steps shrink by a constant ratio (the report's fan of 200, k = 0: each
+//! step −0.61 times the one before, cosine −0.998, over 22 rounds). Two
+//! such steps along one direction (|cosine| ≥
+//! [`POLISH_EXTRAPOLATION_MIN_COSINE`]) with the ratio ρ = δ₁·δ₂ / |δ₁|²
+//! ([`POLISH_EXTRAPOLATION_RATIO`]) begin a geometric series whose sum is
+//! δ₂ / (1 − ρ), and that step is taken instead (Aitken's Δ² on the
+//! dominant mode); the next two rounds judge it. Measured: that fan 34 →
+//! 19 rounds; over the report's 34 fans of 200, 1 190 → 1 141 rounds; the
+//! counts of items out of equilibrium unchanged on every set measured
+//! (fans of 100 and 200, deals of 200, mixed 52, 100 and 200, thick 10,
+//! 52 and 100, the report's seeds).
+//!
 //! The SLP's merit (potential energy, and a penalty on exact penetration
 //! where any is left; see Restoration below) also weighs overlaps that are
 //! new at a candidate: pairs the LP had no rows for, whose later item the
@@ -1354,6 +1370,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     let mut plane_best: Option<Snapshot> = None;
     let mut polish_reverted = false;
     let features = model == RowModel::Features;
+    let mut prev_polish_delta: Option<Vec<Theta>> = None;
     for iter in 0..config.max_iterations.max(1) + POLISH_ROUNDS.max(CLOSING_ROUNDS) {
         if iter >= config.max_iterations.max(1) && !vertical {
             // At the bound: the closing rounds (`CLOSING_ROUNDS`), then stop.
@@ -1400,6 +1417,18 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         // 49° against 22°).
         let mut cand = stepped(&th, &round.delta);
         let biggest = round.delta.iter().flatten().fold(0.0f64, |m, d| m.max(d.abs()));
+        // The polish's tail (module doc, The polish's tail): a step along
+        // the last one, scaled to the fixed point of their ratio.
+        let extrapolated = match &prev_polish_delta {
+            Some(prev) if vertical && round.optimal && round.pivots == 0 && biggest >= CONVERGED_STEP => {
+                polish_extrapolation(prev, &round.delta).map(|f| {
+                    let scaled: Vec<Theta> = round.delta.iter().map(|d| d.map(|x| x * f)).collect();
+                    cand = stepped(&th, &scaled);
+                })
+            }
+            _ => None,
+        }
+        .is_some();
         // A round the LP could not finish (pivot budget, a singular
         // refactorisation) still ends at a feasible point of its rows: it is
         // judged by the same merit, but never widens a trust region.
@@ -1475,6 +1504,8 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             }
         }
         if accept {
+            prev_polish_delta =
+                (vertical && round.optimal && round.pivots == 0 && !extrapolated).then(|| round.delta.clone());
             for j in 0..n {
                 let d = round.delta[j];
                 // Grow a trust region its step ran into.
@@ -1716,6 +1747,34 @@ pub const POLISH_MIN_SLOPE: f64 = 1e-9;
 /// seeds, items out of equilibrium): no cap 278, 0.01 → 108, 0.03 → 102;
 /// 0.01 left 13 of 1 000 out in fans of 100 (seeds 0–9) where 0.03 left 0.
 pub const POLISH_TRUST_REGION: f64 = 0.03;
+
+/// Two polish steps are one mode when their cosine is at least this in
+/// magnitude (module doc, The polish's tail).
+pub const POLISH_EXTRAPOLATION_MIN_COSINE: f64 = 0.99;
+
+/// The ratio ρ of two polish steps of one mode is trusted between these
+/// (the step is then scaled by 1 / (1 − ρ), between 0.53 and 5).
+pub const POLISH_EXTRAPOLATION_RATIO: (f64, f64) = (-0.9, 0.8);
+
+/// The factor that takes the polish step `delta` to the limit of the
+/// geometric sequence it and the step before it (`prev`) begin, or `None`
+/// when they are not one mode (module doc, The polish's tail).
+fn polish_extrapolation(prev: &[Theta], delta: &[Theta]) -> Option<f64> {
+    let (mut dot, mut n0, mut n1) = (0.0, 0.0, 0.0);
+    for (a, b) in prev.iter().flatten().zip(delta.iter().flatten()) {
+        dot += a * b;
+        n0 += a * a;
+        n1 += b * b;
+    }
+    if !(n0 > 0.0 && n1 > 0.0) {
+        return None;
+    }
+    let cos = dot / (n0 * n1).sqrt();
+    // The signed ratio of the steps along their common direction.
+    let rho = dot / n0;
+    let (lo, hi) = POLISH_EXTRAPOLATION_RATIO;
+    (cos.abs() >= POLISH_EXTRAPOLATION_MIN_COSINE && (lo..=hi).contains(&rho)).then(|| 1.0 / (1.0 - rho))
+}
 
 /// The merit of a state: potential energy (Σ mass × height of the centre of
 /// mass) plus [`PENETRATION_PENALTY`] × Σ mass × exact penetration (into

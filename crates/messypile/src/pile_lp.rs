@@ -1464,10 +1464,20 @@ fn restore_feasibility(
     let n3 = 3 * n;
     let (mut active, mut base) = start_base(rows, order, lu, n)?;
     let mut upd = Updates::new();
+    // The active set's factorisation afresh, at its exact point.
+    let afresh = |active: &[usize]| {
+        let (order, lu, exact) = active_point(c, rows, active, n, false)?;
+        let (active, base) = start_base(rows, order, lu, n)?;
+        Some((active, base, exact))
+    };
+    let mark = |active: &[usize], in_active: &mut [bool]| {
+        in_active.iter_mut().for_each(|a| *a = false);
+        for &id in active {
+            in_active[id] = true;
+        }
+    };
     let mut in_active = vec![false; rows.len()];
-    for &id in &active {
-        in_active[id] = true;
-    }
+    mark(&active, &mut in_active);
     let row_norm = row_norms(rows);
     let cvec: Vec<f64> = c.iter().flatten().copied().collect();
     let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
@@ -1517,6 +1527,19 @@ fn restore_feasibility(
         let z = base.solve_unit(p);
         let d = upd.apply(z.clone());
         let ad = row_dot(&rows[r], &d);
+        if !(ad > 0.0) && upd.len() > 0 {
+            // The direction contradicts the release it was chosen for
+            // (α > 0): the correction has drifted on a nearly singular
+            // active set. Factorised afresh at the same set, the walk goes
+            // on (measured: the report's fan of 200 k = 31, whose walk
+            // failed this way after 3 exchanges in two rounds and fell back
+            // to cold starts of ~6 000 exchanges each: 13 211 → 1 873
+            // exchanges over its layout, 4.2 → 1.1 s).
+            (active, base, x) = afresh(&active)?;
+            upd = Updates::new();
+            mark(&active, &mut in_active);
+            continue;
+        }
         if !(ad > 0.0) {
             return None;
         }
@@ -1530,14 +1553,9 @@ fn restore_feasibility(
         pivots += 1;
         if upd.len() >= REFACTOR_INTERVAL {
             // Afresh, at the exact point of the new active set.
-            let (order, lu, exact) = active_point(c, rows, &active, n, false)?;
-            (active, base) = start_base(rows, order, lu, n)?;
-            x = exact;
+            (active, base, x) = afresh(&active)?;
             upd = Updates::new();
-            in_active.iter_mut().for_each(|a| *a = false);
-            for &id in &active {
-                in_active[id] = true;
-            }
+            mark(&active, &mut in_active);
         }
     }
     None
