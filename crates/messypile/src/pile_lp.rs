@@ -870,10 +870,13 @@ pub fn solve_pile_with(
     let mut restored = (0u32, 0u64);
     let warm = start.filter(|w| !w.is_empty() && w.iter().all(|&id| id < rows.len())).and_then(|w| {
         // The carried-over set is repaired where the new rows make it
-        // singular; a set the walk below reaches singular is not (the walk
-        // has gone astray there, and the cold start was measured to do
-        // better: an aligned stack of 1 000, 364 exchanges in all against
-        // 1 995 when the walk went on from a repaired set).
+        // singular, and so is a set the walk below reaches singular
+        // (`restore_feasibility`). It was once measured to make things
+        // worse (an aligned stack of 1 000: 364 exchanges in all against
+        // 1 995); with today's walk the stacks of 1 000 (seeds 1 and 2)
+        // take the same exchanges either way (1 134 and 3 170), and fans
+        // of 200 far fewer, as the cold starts the walk fell back to there
+        // took thousands.
         let (order, lu, x) = active_point(c, &perturbed, w, n, true)?;
         // A point the other rows (nearly) accept is a warm start as it is:
         // the active set of a nearby LP puts it within rounding of
@@ -1464,9 +1467,13 @@ fn restore_feasibility(
     let n3 = 3 * n;
     let (mut active, mut base) = start_base(rows, order, lu, n)?;
     let mut upd = Updates::new();
-    // The active set's factorisation afresh, at its exact point.
+    // The active set's factorisation afresh, at its exact point; a set the
+    // walk has led to singular is repaired as a warm start is (measured:
+    // the report's fan of 200 k = 32, whose walks met singular sets in
+    // four rounds and fell back to cold starts of 1 000–4 800 exchanges
+    // each: 13 879 → 3 347 exchanges over its layout, 4.4 → 1.4 s).
     let afresh = |active: &[usize]| {
-        let (order, lu, exact) = active_point(c, rows, active, n, false)?;
+        let (order, lu, exact) = active_point(c, rows, active, n, true)?;
         let (active, base) = start_base(rows, order, lu, n)?;
         Some((active, base, exact))
     };
