@@ -227,13 +227,15 @@
 //! with corner rows only, 2 537 exchanges and 1.2 s). Corner rows only
 //! (crossings at fixed points) were measured and not kept: fans of 100 0,
 //! of 200 (8 piles) 1, deals of 200 (34) 5, but over the report's 34 fans
-//! of 200, 154 items out and not past friction against 4. What made the
-//! crossings costly is the nearly parallel ones: where two edges cross at
-//! a small angle their crossing slides along them 1 / sin faster than the
-//! edges move, so its row is exact over no useful step and badly scaled;
-//! those keep the fixed point's row ([`CROSSING_MIN_SINE`], 0.05, about
-//! 2.9°). Measured: the fan of 200 k = 6 48 565 → 933 exchanges (16.4 →
-//! 0.57 s); over the report's seeds, items out and not past friction, fans
+//! of 200, 154 items out and not past friction against 4. Where two edges
+//! cross at a small angle their crossing slides along them 1 / sin faster
+//! than the edges move, so its row is exact over no useful step and badly
+//! scaled; those keep the fixed point's row ([`CROSSING_MIN_SINE`], 0.05,
+//! about 2.9°). Measured: the fan of 200 k = 6 48 565 → 933 exchanges
+//! (16.4 → 0.57 s; but most of the 48 565 were cold starts after the LP's
+//! walk back to feasibility failed, which `pile_lp` now repairs: with
+//! those repairs and every crossing's row, 1 753); over the report's
+//! seeds, items out and not past friction, fans
 //! of 200 (34 piles) 4 → 4 (out in all 159 → 164), deals of 200 (34) 11 →
 //! 10, fans of 100 (42) 0 → 0, and the report's median fan of 200 3.31 →
 //! 2.39 s. With the bound at 0.02 those counts read 4, 11 and 0; at 0.15,

@@ -362,6 +362,49 @@ fn fan_of_100_cards_k14_seesaw_on_an_edge_falls_back_to_fixed_points() {
     assert_fan_of_100_comes_to_rest(15 * 0x9E37_79B9 + 100);
 }
 
+/// The report's fan of 200 cards `k` (seed (1 + k) · 0x9E3779B9 + 200) lays
+/// out in fewer than `max_exchanges` LP exchanges over all its rounds, with
+/// no item out of equilibrium that is not reported past friction.
+fn assert_fan_of_200_is_cheap_and_at_rest(k: u64, max_exchanges: u32) {
+    let items = Family::Fan.generate(200, (1 + k) * 0x9E37_79B9 + 200);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let r = out.report.clone().unwrap();
+    assert!(r.converged && r.pivots < max_exchanges, "{r:?}");
+    let poses: Vec<Pose3> = out.poses().collect();
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    let out_not_past: Vec<usize> =
+        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
+    assert_eq!(out_not_past, Vec::<usize>::new());
+}
+
+/// The report's fan of 200 cards k = 6: with rows at every edge crossing
+/// its LPs took 48 565 exchanges (16.4 s). Crossings of nearly parallel
+/// edges keeping the fixed point's row (`CROSSING_MIN_SINE`) took it to
+/// 933; the LP walk's repairs below alone, to 1 753; both, 933.
+#[test]
+fn fan_of_200_cards_k6_edge_crossing_rows_stay_cheap() {
+    assert_fan_of_200_is_cheap_and_at_rest(6, 5_000);
+}
+
+/// The report's fan of 200 cards k = 31: in two rounds the LP's walk back
+/// to feasibility met a direction that contradicted its release (the
+/// Woodbury correction had drifted, `ad` = −7.5e3 against α = 1.0e4), gave
+/// up, and the cold starts that followed took ~6 000 exchanges each: 13 211
+/// in all. The walk now factorises afresh there: 1 873.
+#[test]
+fn fan_of_200_cards_k31_walk_refactorises_a_drifted_correction() {
+    assert_fan_of_200_is_cheap_and_at_rest(31, 5_000);
+}
+
+/// The report's fan of 200 cards k = 32: in four rounds the walk reached a
+/// singular active set and gave up for cold starts of 1 000–4 800
+/// exchanges: 13 879 in all. The walk now repairs the set as a warm start
+/// is repaired: 3 347.
+#[test]
+fn fan_of_200_cards_k32_walk_repairs_a_singular_set() {
+    assert_fan_of_200_is_cheap_and_at_rest(32, 5_000);
+}
+
 /// A 52-card fan (`Family::Fan`, seed 4): the frictionless optimum left 51
 /// of its 52 cards each 0.3 % out of balance (imbalance ≈ 0.003 against the
 /// 1e-3 tolerance). Its cards lean 2.7° and carry up to 37 card weights; the
