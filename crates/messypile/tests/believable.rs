@@ -324,14 +324,15 @@ fn card_piles_come_to_rest_on_contacts_alone() {
     }
 }
 
-/// Lays out a fan of 100 cards and asserts that its SLP converged with no
-/// item held by a trust bound and that every card is in equilibrium (the
+/// Lays out a fan of `count` cards and asserts that its SLP converged in
+/// fewer than `max_exchanges` LP exchanges over all its rounds, with no
+/// item held by a trust bound, and that every card is in equilibrium (the
 /// exact-cone check) or reported past friction.
-fn assert_fan_of_100_comes_to_rest(seed: u64) {
-    let items = Family::Fan.generate(100, seed);
+fn assert_fan_comes_to_rest(count: usize, seed: u64, max_exchanges: u32) {
+    let items = Family::Fan.generate(count, seed);
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
     let r = out.report.clone().unwrap();
-    assert!(r.converged && r.unsettled == 0, "{r:?}");
+    assert!(r.converged && r.unsettled == 0 && r.pivots < max_exchanges, "{r:?}");
     let poses: Vec<Pose3> = out.poses().collect();
     let e = equilibrium(&items, &poses, EquilibriumParams::default());
     let out_not_past: Vec<usize> =
@@ -348,7 +349,7 @@ fn assert_fan_of_100_comes_to_rest(seed: u64) {
 /// rounds, none out.
 #[test]
 fn fan_of_100_cards_k29_corner_rows_follow_the_corner() {
-    assert_fan_of_100_comes_to_rest(30 * 0x9E37_79B9 + 100);
+    assert_fan_comes_to_rest(100, 30 * 0x9E37_79B9 + 100, u32::MAX);
 }
 
 /// The report's fan of 100 cards k = 14 (seed 15 · 0x9E3779B9 + 100): with
@@ -359,22 +360,7 @@ fn fan_of_100_cards_k29_corner_rows_follow_the_corner() {
 /// Rows between cards).
 #[test]
 fn fan_of_100_cards_k14_seesaw_on_an_edge_falls_back_to_fixed_points() {
-    assert_fan_of_100_comes_to_rest(15 * 0x9E37_79B9 + 100);
-}
-
-/// The report's fan of 200 cards `k` (seed (1 + k) · 0x9E3779B9 + 200) lays
-/// out in fewer than `max_exchanges` LP exchanges over all its rounds, with
-/// no item out of equilibrium that is not reported past friction.
-fn assert_fan_of_200_is_cheap_and_at_rest(k: u64, max_exchanges: u32) {
-    let items = Family::Fan.generate(200, (1 + k) * 0x9E37_79B9 + 200);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let r = out.report.clone().unwrap();
-    assert!(r.converged && r.pivots < max_exchanges, "{r:?}");
-    let poses: Vec<Pose3> = out.poses().collect();
-    let e = equilibrium(&items, &poses, EquilibriumParams::default());
-    let out_not_past: Vec<usize> =
-        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
-    assert_eq!(out_not_past, Vec::<usize>::new());
+    assert_fan_comes_to_rest(100, 15 * 0x9E37_79B9 + 100, u32::MAX);
 }
 
 /// The report's fan of 200 cards k = 6: with rows at every edge crossing
@@ -383,7 +369,7 @@ fn assert_fan_of_200_is_cheap_and_at_rest(k: u64, max_exchanges: u32) {
 /// 933; the LP walk's repairs below alone, to 1 753; both, 933.
 #[test]
 fn fan_of_200_cards_k6_edge_crossing_rows_stay_cheap() {
-    assert_fan_of_200_is_cheap_and_at_rest(6, 5_000);
+    assert_fan_comes_to_rest(200, (1 + 6) * 0x9E37_79B9 + 200, 5_000);
 }
 
 /// The report's fan of 200 cards k = 31: in two rounds the LP's walk back
@@ -393,7 +379,7 @@ fn fan_of_200_cards_k6_edge_crossing_rows_stay_cheap() {
 /// in all. The walk now factorises afresh there: 1 873.
 #[test]
 fn fan_of_200_cards_k31_walk_refactorises_a_drifted_correction() {
-    assert_fan_of_200_is_cheap_and_at_rest(31, 5_000);
+    assert_fan_comes_to_rest(200, (1 + 31) * 0x9E37_79B9 + 200, 5_000);
 }
 
 /// The report's fan of 200 cards k = 32: in four rounds the walk reached a
@@ -402,7 +388,7 @@ fn fan_of_200_cards_k31_walk_refactorises_a_drifted_correction() {
 /// is repaired: 3 347.
 #[test]
 fn fan_of_200_cards_k32_walk_repairs_a_singular_set() {
-    assert_fan_of_200_is_cheap_and_at_rest(32, 5_000);
+    assert_fan_comes_to_rest(200, (1 + 32) * 0x9E37_79B9 + 200, 5_000);
 }
 
 /// A 52-card fan (`Family::Fan`, seed 4): the frictionless optimum left 51
