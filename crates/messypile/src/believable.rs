@@ -1417,20 +1417,19 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         // merit like any other (accepting it regardless cost the thick
         // family: 140 of 208 items out of equilibrium against 126, tilt p95
         // 49° against 22°).
-        let mut cand = stepped(&th, &round.delta);
         let biggest = round.delta.iter().flatten().fold(0.0f64, |m, d| m.max(d.abs()));
-        // The polish's tail (module doc, The polish's tail): a step along
-        // the last one, scaled to the fixed point of their ratio.
-        let extrapolated = match &prev_polish_delta {
-            Some(prev) if vertical && round.optimal && round.pivots == 0 && biggest >= CONVERGED_STEP => {
-                polish_extrapolation(prev, &round.delta).map(|f| {
-                    let scaled: Vec<Theta> = round.delta.iter().map(|d| d.map(|x| x * f)).collect();
-                    cand = stepped(&th, &scaled);
-                })
-            }
-            _ => None,
-        }
-        .is_some();
+        // The polish's tail (module doc, The polish's tail): a polish round
+        // whose LP kept its active set steps along the last such round's
+        // step, scaled to the limit of their ratio.
+        let same_set = vertical && round.optimal && round.pivots == 0;
+        let factor = prev_polish_delta
+            .as_deref()
+            .filter(|_| same_set && biggest >= CONVERGED_STEP)
+            .and_then(|prev| polish_extrapolation(prev, &round.delta));
+        let mut cand = match factor {
+            Some(f) => stepped(&th, &round.delta.iter().map(|d| d.map(|x| x * f)).collect::<Vec<Theta>>()),
+            None => stepped(&th, &round.delta),
+        };
         // A round the LP could not finish (pivot budget, a singular
         // refactorisation) still ends at a feasible point of its rows: it is
         // judged by the same merit, but never widens a trust region.
@@ -1506,8 +1505,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             }
         }
         if accept {
-            prev_polish_delta =
-                (vertical && round.optimal && round.pivots == 0 && !extrapolated).then(|| round.delta.clone());
+            prev_polish_delta = (same_set && factor.is_none()).then(|| round.delta.clone());
             for j in 0..n {
                 let d = round.delta[j];
                 // Grow a trust region its step ran into.
