@@ -1467,13 +1467,11 @@ fn restore_feasibility(
     let n3 = 3 * n;
     let (mut active, mut base) = start_base(rows, order, lu, n)?;
     let mut upd = Updates::new();
-    // The active set's factorisation afresh, at its exact point; a set the
-    // walk has led to singular is repaired as a warm start is (measured:
-    // the report's fan of 200 k = 32, whose walks met singular sets in
-    // four rounds and fell back to cold starts of 1 000–4 800 exchanges
-    // each: 13 879 → 3 347 exchanges over its layout, 4.4 → 1.4 s).
-    let afresh = |active: &[usize]| {
-        let (order, lu, exact) = active_point(c, rows, active, n, true)?;
+    // The active set's factorisation afresh, at its exact point. With
+    // `repair`, a set the walk has led to singular is repaired as a warm
+    // start is; without, the walk ends there and the LP starts cold.
+    let afresh = |active: &[usize], repair: bool| {
+        let (order, lu, exact) = active_point(c, rows, active, n, repair)?;
         let (active, base) = start_base(rows, order, lu, n)?;
         Some((active, base, exact))
     };
@@ -1541,8 +1539,12 @@ fn restore_feasibility(
             // on (measured: the report's fan of 200 k = 31, whose walk
             // failed this way after 3 exchanges in two rounds and fell back
             // to cold starts of ~6 000 exchanges each: 13 211 → 1 873
-            // exchanges over its layout, 4.2 → 1.1 s).
-            (active, base, x) = afresh(&active)?;
+            // exchanges over its layout, 4.2 → 1.1 s). A set so found
+            // singular is repaired (the report's fan of 200 k = 32, whose
+            // walks met singular sets in four rounds and fell back to cold
+            // starts of 1 000–4 800 exchanges each: 13 879 → 3 347
+            // exchanges over its layout, 4.4 → 1.4 s).
+            (active, base, x) = afresh(&active, true)?;
             upd = Updates::new();
             mark(&active, &mut in_active);
             continue;
@@ -1559,8 +1561,16 @@ fn restore_feasibility(
         }
         pivots += 1;
         if upd.len() >= REFACTOR_INTERVAL {
-            // Afresh, at the exact point of the new active set.
-            (active, base, x) = afresh(&active)?;
+            // Afresh, at the exact point of the new active set; a set
+            // found singular here is not repaired: in stacks of cards the
+            // repaired walks went on far longer than the cold start they
+            // replaced (stacks of 1 000, seeds as the report's, six piles:
+            // 11 109 → 7 925 exchanges, k = 4 2 153 → 365; of 200, k = 0
+            // 373 → 63). The fans of 200 need it only where their
+            // correction drifted, above: over the report's 34, three walks
+            // fail here into cold starts instead, 78 296 → 79 887
+            // exchanges (k = 20: 989 → 1 562).
+            (active, base, x) = afresh(&active, false)?;
             upd = Updates::new();
             mark(&active, &mut in_active);
         }
