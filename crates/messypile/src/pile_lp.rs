@@ -870,13 +870,11 @@ pub fn solve_pile_with(
     let mut restored = (0u32, 0u64);
     let warm = start.filter(|w| !w.is_empty() && w.iter().all(|&id| id < rows.len())).and_then(|w| {
         // The carried-over set is repaired where the new rows make it
-        // singular, and so is a set the walk below reaches singular
-        // (`restore_feasibility`). It was once measured to make things
-        // worse (an aligned stack of 1 000: 364 exchanges in all against
-        // 1 995); with today's walk the stacks of 1 000 (seeds 1 and 2)
-        // take the same exchanges either way (1 134 and 3 170), and fans
-        // of 200 far fewer, as the cold starts the walk fell back to there
-        // took thousands.
+        // singular, and so is a set the walk below reaches singular where
+        // its correction drifted (`restore_feasibility`; not at its
+        // periodic refactorisation, where repaired walks made stacks of
+        // cards far costlier: stacks of 1 000, six piles, 7 925 → 11 109
+        // exchanges, of 10 000 7 367 → 32 893).
         let (order, lu, x) = active_point(c, &perturbed, w, n, true)?;
         // A point the other rows (nearly) accept is a warm start as it is:
         // the active set of a nearby LP puts it within rounding of
