@@ -870,11 +870,13 @@ pub fn solve_pile_with(
     let mut restored = (0u32, 0u64);
     let warm = start.filter(|w| !w.is_empty() && w.iter().all(|&id| id < rows.len())).and_then(|w| {
         // The carried-over set is repaired where the new rows make it
-        // singular, and so is a set the walk below reaches singular where
-        // its correction drifted (`restore_feasibility`; not at its
-        // periodic refactorisation, where repaired walks made stacks of
-        // cards far costlier: stacks of 1 000, six piles, 7 925 → 11 109
-        // exchanges, of 10 000 7 367 → 32 893).
+        // singular, and so is a set the walk below reaches singular
+        // (`restore_feasibility`). It was once measured to make things
+        // worse (an aligned stack of 1 000: 364 exchanges in all against
+        // 1 995); with today's walk the stacks of 1 000 (seeds 1 and 2)
+        // take the same exchanges either way (1 134 and 3 170), and fans
+        // of 200 far fewer, as the cold starts the walk fell back to there
+        // took thousands.
         let (order, lu, x) = active_point(c, &perturbed, w, n, true)?;
         // A point the other rows (nearly) accept is a warm start as it is:
         // the active set of a nearby LP puts it within rounding of
@@ -1465,11 +1467,13 @@ fn restore_feasibility(
     let n3 = 3 * n;
     let (mut active, mut base) = start_base(rows, order, lu, n)?;
     let mut upd = Updates::new();
-    // The active set's factorisation afresh, at its exact point. With
-    // `repair`, a set the walk has led to singular is repaired as a warm
-    // start is; without, the walk ends there and the LP starts cold.
-    let afresh = |active: &[usize], repair: bool| {
-        let (order, lu, exact) = active_point(c, rows, active, n, repair)?;
+    // The active set's factorisation afresh, at its exact point; a set the
+    // walk has led to singular is repaired as a warm start is (measured:
+    // the report's fan of 200 k = 32, whose walks met singular sets in
+    // four rounds and fell back to cold starts of 1 000–4 800 exchanges
+    // each: 13 879 → 3 347 exchanges over its layout, 4.4 → 1.4 s).
+    let afresh = |active: &[usize]| {
+        let (order, lu, exact) = active_point(c, rows, active, n, true)?;
         let (active, base) = start_base(rows, order, lu, n)?;
         Some((active, base, exact))
     };
@@ -1537,12 +1541,8 @@ fn restore_feasibility(
             // on (measured: the report's fan of 200 k = 31, whose walk
             // failed this way after 3 exchanges in two rounds and fell back
             // to cold starts of ~6 000 exchanges each: 13 211 → 1 873
-            // exchanges over its layout, 4.2 → 1.1 s). A set so found
-            // singular is repaired (the report's fan of 200 k = 32, whose
-            // walks met singular sets in four rounds and fell back to cold
-            // starts of 1 000–4 800 exchanges each: 13 879 → 3 347
-            // exchanges over its layout, 4.4 → 1.4 s).
-            (active, base, x) = afresh(&active, true)?;
+            // exchanges over its layout, 4.2 → 1.1 s).
+            (active, base, x) = afresh(&active)?;
             upd = Updates::new();
             mark(&active, &mut in_active);
             continue;
@@ -1559,16 +1559,8 @@ fn restore_feasibility(
         }
         pivots += 1;
         if upd.len() >= REFACTOR_INTERVAL {
-            // Afresh, at the exact point of the new active set; a set
-            // found singular here is not repaired: in stacks of cards the
-            // repaired walks went on far longer than the cold start they
-            // replaced (stacks of 1 000, seeds as the report's, six piles:
-            // 11 109 → 7 925 exchanges, k = 4 2 153 → 365; of 200, k = 0
-            // 373 → 63). The fans of 200 need it only where their
-            // correction drifted, above: over the report's 34, three walks
-            // fail here into cold starts instead, 78 296 → 79 887
-            // exchanges (k = 20: 989 → 1 562).
-            (active, base, x) = afresh(&active, false)?;
+            // Afresh, at the exact point of the new active set.
+            (active, base, x) = afresh(&active)?;
             upd = Updates::new();
             mark(&active, &mut in_active);
         }

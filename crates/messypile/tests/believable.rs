@@ -324,12 +324,12 @@ fn card_piles_come_to_rest_on_contacts_alone() {
     }
 }
 
-/// Lays out a pile of `count` items of `family` and asserts that its SLP
-/// converged in fewer than `max_exchanges` LP exchanges over all its
-/// rounds, with no item held by a trust bound, and that every item is in
-/// equilibrium (the exact-cone check) or reported past friction.
-fn assert_comes_to_rest(family: Family, count: usize, seed: u64, max_exchanges: u32) {
-    let items = family.generate(count, seed);
+/// Lays out a fan of `count` cards and asserts that its SLP converged in
+/// fewer than `max_exchanges` LP exchanges over all its rounds, with no
+/// item held by a trust bound, and that every card is in equilibrium (the
+/// exact-cone check) or reported past friction.
+fn assert_fan_comes_to_rest(count: usize, seed: u64, max_exchanges: u32) {
+    let items = Family::Fan.generate(count, seed);
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
     let r = out.report.clone().unwrap();
     assert!(r.converged && r.unsettled == 0 && r.pivots < max_exchanges, "{r:?}");
@@ -349,7 +349,7 @@ fn assert_comes_to_rest(family: Family, count: usize, seed: u64, max_exchanges: 
 /// rounds, none out.
 #[test]
 fn fan_of_100_cards_k29_corner_rows_follow_the_corner() {
-    assert_comes_to_rest(Family::Fan, 100, 30 * 0x9E37_79B9 + 100, u32::MAX);
+    assert_fan_comes_to_rest(100, 30 * 0x9E37_79B9 + 100, u32::MAX);
 }
 
 /// The report's fan of 100 cards k = 14 (seed 15 · 0x9E3779B9 + 100): with
@@ -360,7 +360,7 @@ fn fan_of_100_cards_k29_corner_rows_follow_the_corner() {
 /// Rows between cards).
 #[test]
 fn fan_of_100_cards_k14_seesaw_on_an_edge_falls_back_to_fixed_points() {
-    assert_comes_to_rest(Family::Fan, 100, 15 * 0x9E37_79B9 + 100, u32::MAX);
+    assert_fan_comes_to_rest(100, 15 * 0x9E37_79B9 + 100, u32::MAX);
 }
 
 /// The report's fan of 200 cards k = 6: with rows at every edge crossing
@@ -369,7 +369,7 @@ fn fan_of_100_cards_k14_seesaw_on_an_edge_falls_back_to_fixed_points() {
 /// 933; the LP walk's repairs below alone, to 1 753; both, 933.
 #[test]
 fn fan_of_200_cards_k6_edge_crossing_rows_stay_cheap() {
-    assert_comes_to_rest(Family::Fan, 200, (1 + 6) * 0x9E37_79B9 + 200, 5_000);
+    assert_fan_comes_to_rest(200, (1 + 6) * 0x9E37_79B9 + 200, 5_000);
 }
 
 /// The report's fan of 200 cards k = 31: in two rounds the LP's walk back
@@ -379,7 +379,7 @@ fn fan_of_200_cards_k6_edge_crossing_rows_stay_cheap() {
 /// in all. The walk now factorises afresh there: 1 873.
 #[test]
 fn fan_of_200_cards_k31_walk_refactorises_a_drifted_correction() {
-    assert_comes_to_rest(Family::Fan, 200, (1 + 31) * 0x9E37_79B9 + 200, 5_000);
+    assert_fan_comes_to_rest(200, (1 + 31) * 0x9E37_79B9 + 200, 5_000);
 }
 
 /// The report's fan of 200 cards k = 32: in four rounds the walk reached a
@@ -388,17 +388,7 @@ fn fan_of_200_cards_k31_walk_refactorises_a_drifted_correction() {
 /// is repaired: 3 347.
 #[test]
 fn fan_of_200_cards_k32_walk_repairs_a_singular_set() {
-    assert_comes_to_rest(Family::Fan, 200, (1 + 32) * 0x9E37_79B9 + 200, 5_000);
-}
-
-/// The report's stack of 200 cards k = 0 (seed 0x9E3779B9 + 200): the LP's
-/// walk back to feasibility, made afresh after `REFACTOR_INTERVAL`
-/// exchanges at a singular active set, repaired it and walked on: 373
-/// exchanges over its two rounds. Ending the walk there for the cold start
-/// instead (`pile_lp`, where the walk refreshes its factorisation): 63.
-#[test]
-fn stack_of_200_cards_k0_walk_does_not_repair_at_its_refresh() {
-    assert_comes_to_rest(Family::Stack, 200, 0x9E37_79B9 + 200, 150);
+    assert_fan_comes_to_rest(200, (1 + 32) * 0x9E37_79B9 + 200, 5_000);
 }
 
 /// A 52-card fan (`Family::Fan`, seed 4): the frictionless optimum left 51
