@@ -871,12 +871,13 @@ pub fn solve_pile_with(
     let warm = start.filter(|w| !w.is_empty() && w.iter().all(|&id| id < rows.len())).and_then(|w| {
         // The carried-over set is repaired where the new rows make it
         // singular, and so is a set the walk below reaches singular
-        // (`restore_feasibility`). It was once measured to make things
-        // worse (an aligned stack of 1 000: 364 exchanges in all against
-        // 1 995); with today's walk the stacks of 1 000 (seeds 1 and 2)
-        // take the same exchanges either way (1 134 and 3 170), and fans
-        // of 200 far fewer, as the cold starts the walk fell back to there
-        // took thousands.
+        // (`restore_feasibility`). That costs stacks of cards, whose cold
+        // start is cheap: stacks of 1 000 (the report's six seeds) 7 925
+        // exchanges without the repair at the walk's refactorisation,
+        // 11 109 with it; a stack of 10 000, 7 367 and 32 893. It saves
+        // every other family, whose cold starts take thousands: a deal of
+        // 1 000, 103 256 and 33 230; deals of 200, 42 316 and 36 178; fans
+        // of 200, 79 887 and 78 296 (BENCHMARKS.md, session 14).
         let (order, lu, x) = active_point(c, &perturbed, w, n, true)?;
         // A point the other rows (nearly) accept is a warm start as it is:
         // the active set of a nearby LP puts it within rounding of
