@@ -1138,6 +1138,82 @@ fn stepped(th: &[Theta], delta: &[Theta]) -> Vec<Theta> {
     th.iter().zip(delta).map(|(t, d)| [t[0] + d[0], t[1] + d[1], t[2] + d[2]]).collect()
 }
 
+/// A warm start's walk back to feasibility ([`Budget::walk`]) is abandoned
+/// for the cold start once it has taken as many exchanges as the last cold
+/// start of its items' component took: a walk abandoned after `w`
+/// exchanges costs `w` on top of the cold start, so that bound keeps the
+/// worst case at twice the better of the two (the ski-rental argument).
+/// The walk a round needs ranges from a fraction of a cold start (fans,
+/// deals) to many times one (stacks of cards: a 3 000-card stack's round 1
+/// walked 7 322 exchanges where its cold start takes 1 065), so no bound
+/// per item serves both (BENCHMARKS.md, session 14).
+///
+/// Round 0's cold start, at flat poses, costs ~10× less than a later one
+/// (a 1 000-card stack 26 and 351; the report's deal of 200 k = 23 160 and
+/// 1 731; its fan of 200 k = 9 397 and 4 640), so until a later cold start
+/// has been measured, round 0's measure counts [`WALK_FLAT_FACTOR`] times.
+pub const WALK_COLD_FACTOR: u32 = 1;
+
+/// How many times round 0's cold start (at flat poses) counts as the
+/// measure of a later one ([`WALK_COLD_FACTOR`]). Measured
+/// (`examples/probe`, exchanges summed over the report's seeds; unbounded
+/// = [`crate::pile_lp::RESTORE_PIVOTS_PER_ITEM`] alone, as before; then 1,
+/// 2, 4, 8, 12 and 16, with every later measure counted as often):
+///
+/// * stacks of 1 000 (6): 11 109; 2 270, 2 704, 3 046, 3 730, 4 414, 5 098;
+/// * deals of 200 (34): 36 178; 44 748, 44 035, 42 335, 36 935, 37 575, 38 215;
+/// * fans of 200 (34): 78 360; 133 554, 114 167, 91 734, 78 360 at 8.
+///
+/// At 8, and later measures counted once: a stack of 3 000 7 439 → 4 256
+/// (8 for both: 6 386); stacks of 500 (12) 11 965 → 3 806, of 200 (12)
+/// 2 170 → 1 179; mixed 100 (42) 69 852, the report's deal of 1 000 and
+/// a scatter of 10 000 unchanged; thick 200 (34) 493 319 → 500 659.
+pub const WALK_FLAT_FACTOR: u32 = 8;
+
+/// Exchanges a warm start's walk may always take (so that a walk from a
+/// small component, whose cold start took none, is not abandoned at its
+/// first exchange).
+pub const WALK_MIN_PIVOTS: u32 = 16;
+
+/// How a round's LPs start cold, and what that has cost.
+struct ColdStart {
+    /// The cold start's objective per item (`start_objective`; empty for
+    /// small piles, which start from their own objective).
+    objective: Vec<[f64; 3]>,
+    /// Exchanges per item the last cold start of each item's component
+    /// took, times its factor (NaN before one has).
+    cost: Vec<f64>,
+    /// Whether no round has been solved yet (its rows are at flat poses).
+    flat: bool,
+}
+
+impl ColdStart {
+    /// The walk budget of a warm start on the component `m`: what a cold
+    /// start of its items was measured to cost ([`WALK_COLD_FACTOR`]), or
+    /// unbounded (the LP's per-item bound) if one of them never started
+    /// cold.
+    fn walk_budget(&self, m: &[usize]) -> u32 {
+        let mut sum = 0.0;
+        for &i in m {
+            if self.cost[i].is_nan() {
+                return u32::MAX;
+            }
+            sum += self.cost[i];
+        }
+        // The cast saturates; the sum is of exchanges, exact in f64.
+        (sum as u32).saturating_add(WALK_MIN_PIVOTS)
+    }
+
+    /// Records that a cold start of the component `m` took `pivots`.
+    fn measured(&mut self, m: &[usize], pivots: u32) {
+        let factor = if self.flat { WALK_FLAT_FACTOR } else { WALK_COLD_FACTOR };
+        let per = f64::from(pivots) * f64::from(factor) / m.len() as f64;
+        for &i in m {
+            self.cost[i] = per;
+        }
+    }
+}
+
 /// A round's LP at `th` on `rows`, warm from the previous round's active
 /// rows (`prev`: their kinds and items) where they can all be found again
 /// (the optimum moves little between rounds).
@@ -1148,7 +1224,7 @@ fn solve_warm(
     kinds: &[RowKind],
     (prev_active, prev_up): (&[RowKind], &[usize]),
     config: &Config,
-    cold: &[[f64; 3]],
+    cold: &mut ColdStart,
 ) -> Round {
     let start = row_starts(items.len(), rows);
     let warm = if prev_active.is_empty() { None } else { map_active(prev_active, prev_up, kinds, &start) };
@@ -1180,7 +1256,7 @@ fn solve_round(
     rows: &[PileRow],
     warm: Option<&[usize]>,
     work_per_row: u32,
-    cold: &[[f64; 3]],
+    cold: &mut ColdStart,
 ) -> Round {
     let n = items.len();
     let comp = components(n, rows);
@@ -1241,9 +1317,13 @@ fn solve_round(
         // Work linear in the size of this LP (rows and variables), so no
         // input makes a round super-quadratic (see `Config::lp_work_per_row`).
         let size = (lrows.len() + 3 * m.len()) as u64;
-        let budget = Budget { pivots: 64 + per * m.len() as u32, work: u64::from(work_per_row).saturating_mul(size) };
-        let cold_c: Vec<[f64; 3]> = if start.is_none() && cold.len() == n && m.len() >= START_MIN_ITEMS {
-            m.iter().map(|&i| cold[i]).collect()
+        let budget = Budget {
+            pivots: 64 + per * m.len() as u32,
+            work: u64::from(work_per_row).saturating_mul(size),
+            walk: cold.walk_budget(m),
+        };
+        let cold_c: Vec<[f64; 3]> = if start.is_none() && cold.objective.len() == n && m.len() >= START_MIN_ITEMS {
+            m.iter().map(|&i| cold.objective[i]).collect()
         } else {
             Vec::new()
         };
@@ -1252,6 +1332,9 @@ fn solve_round(
                 for (k, &i) in m.iter().enumerate() {
                     delta[i] = s.x[k];
                 }
+                if s.cold {
+                    cold.measured(m, s.pivots.saturating_sub(s.walked));
+                }
                 forces.extend(s.active.iter().map(|&(lid, l)| (rows_of.of(root)[lid], l)));
                 pivots += s.pivots;
                 optimal &= s.optimal;
@@ -1259,6 +1342,7 @@ fn solve_round(
             Err(_) => optimal = false,
         }
     }
+    cold.flat = false;
     Round { delta, forces, pivots, optimal }
 }
 
@@ -1347,7 +1431,11 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     let mut trust = vec![INITIAL_TRUST_REGION; n];
     // Only a component of START_MIN_ITEMS or more uses it, and none can be
     // larger than the pile: a smaller pile skips the overlap pass.
-    let cold = if n >= START_MIN_ITEMS { start_objective(items) } else { Vec::new() };
+    let mut cold = ColdStart {
+        objective: if n >= START_MIN_ITEMS { start_objective(items) } else { Vec::new() },
+        cost: vec![f64::NAN; n],
+        flat: true,
+    };
     let mut rows = Vec::new();
     let mut kinds = Vec::new();
     // The rows at the candidate poses (built to judge it; the next round's
@@ -1399,7 +1487,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             }
             NextRows::Current => set_bounds(&mut rows, &kinds, &trust),
         }
-        let round = solve_warm(items, &th, &rows, &kinds, (&prev_active, &prev_up), config, &cold);
+        let round = solve_warm(items, &th, &rows, &kinds, (&prev_active, &prev_up), config, &mut cold);
         prev_active = round.forces.iter().map(|&(id, _)| kinds[id]).collect();
         prev_up = round.forces.iter().map(|&(id, _)| rows[id].up).collect();
         report.iterations = iter + 1;
@@ -1477,7 +1565,8 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         // energy its restoration added is corrected from where it went.
         if !accept && !vertical && !last && involved.is_empty() {
             build_rows(items, &unrestored, &trust, vertical, features, &mut cand_rows, &mut cand_kinds);
-            let fix = solve_warm(items, &unrestored, &cand_rows, &cand_kinds, (&prev_active, &prev_up), config, &cold);
+            let fix =
+                solve_warm(items, &unrestored, &cand_rows, &cand_kinds, (&prev_active, &prev_up), config, &mut cold);
             report.pivots += fix.pivots;
             let mut corrected = stepped(&unrestored, &fix.delta);
             restore(items, &mut corrected, config.spatial_index);

@@ -65,8 +65,15 @@ pub struct PileSolution {
     pub x: Vec<[f64; 3]>,
     /// The active rows (3 per item) and their multipliers (forces).
     pub active: Vec<(usize, f64)>,
-    /// Exchanges made after the start.
+    /// Exchanges made after the start (the walk's included).
     pub pivots: u32,
+    /// Of those, the exchanges a warm start's walk back to feasibility took
+    /// (whether or not the walk got there).
+    pub walked: u32,
+    /// Whether the solve started cold (no warm start given, or the warm
+    /// start given was abandoned): then `pivots - walked` is what the cold
+    /// start cost, the measure [`Budget::walk`] is meant to be set from.
+    pub cold: bool,
     /// False when the pivot limit stopped the search before every
     /// multiplier was ≥ 0 (the point is still feasible).
     pub optimal: bool,
@@ -118,7 +125,8 @@ pub const REFACTOR_INTERVAL: usize = 64;
 /// deal round unsolved, 64 left 8 of 24).
 pub const SAFE_REFACTOR_INTERVAL: usize = 16;
 /// Most dual exchanges a warm start's walk back to feasibility may take,
-/// per item: past that it is abandoned for the cold start, which takes
+/// per item (a caller that has measured its cold start bounds it further,
+/// [`Budget::walk`]): past that it is abandoned for the cold start, which takes
 /// fewer (a 1 000-card deal's cold round takes 7 325 exchanges; one walk
 /// back from a repaired set took 31 153). Measured (`examples/probe`,
 /// 200 items): 4 made mixed and thick piles slower (mixed seed 1 7 203 →
@@ -796,7 +804,7 @@ fn row_vec(r: &PileRow) -> Vec<(usize, f64)> {
 /// [`PileLpError::Start`] naming the first item whose own rows do not pin
 /// it.
 pub fn solve_pile(c: &[[f64; 3]], rows: &[PileRow], max_pivots: u32) -> Result<PileSolution, PileLpError> {
-    solve_pile_from(c, rows, None, Budget { pivots: max_pivots, work: u64::MAX })
+    solve_pile_from(c, rows, None, Budget::new(max_pivots, u64::MAX))
 }
 
 /// Bounds on one solve: exchanges, and work. A solve that reaches either
@@ -811,6 +819,21 @@ pub struct Budget {
     /// of its matrix). With `work` = C × (rows + 3N) the solve is linear in
     /// the size of its LP, whatever the input.
     pub work: u64,
+    /// Most exchanges a warm start's walk back to feasibility may take
+    /// before it is abandoned for the cold start (never more than
+    /// [`RESTORE_PIVOTS_PER_ITEM`] per item). A walk abandoned after `w`
+    /// exchanges costs `w` on top of the cold start, so the cold start's
+    /// own cost, where it is known, is the bound that keeps the worst case
+    /// at twice it (see the believable layout's use of it).
+    pub walk: u32,
+}
+
+impl Budget {
+    /// `pivots` exchanges and `work`, the walk bounded only per item.
+    #[must_use]
+    pub const fn new(pivots: u32, work: u64) -> Self {
+        Self { pivots, work, walk: u32::MAX }
+    }
 }
 
 /// [`solve_pile`] from a given active set (`3 N` row ids, e.g. the optimum
@@ -894,14 +917,16 @@ pub fn solve_pile_with(
             return Some((order, lu, x));
         }
         // A walk back longer than a cold start would take is abandoned
-        // for it (RESTORE_PIVOTS_PER_ITEM).
-        let walk = Budget { pivots: budget.pivots.min(RESTORE_PIVOTS_PER_ITEM.saturating_mul(n as u32)), ..budget };
-        let (active, pivots, work) = restore_feasibility(c, &perturbed, order, lu, x, walk)?;
-        restored = (pivots, work);
+        // for it (RESTORE_PIVOTS_PER_ITEM, or the caller's measure of the
+        // cold start, `budget.walk`); its exchanges count either way.
+        let most = RESTORE_PIVOTS_PER_ITEM.saturating_mul(n as u32).min(budget.walk);
+        let walk = Budget { pivots: budget.pivots.min(most), ..budget };
+        let active = restore_feasibility(c, &perturbed, order, lu, x, walk, &mut restored)?;
         let (order, lu, x) = active_point(c, &perturbed, &active, n, false)?;
         (x.iter().all(|v| v.is_finite()) && worst(&x) <= WARM_START_TOL_M).then_some((order, lu, x))
     });
     let mut dense = None;
+    let started_cold = warm.is_none();
     let (mut x, w0) = match warm {
         Some((w, lu, x)) => {
             for r in perturbed.iter_mut() {
@@ -1229,7 +1254,14 @@ pub fn solve_pile_with(
         };
     }
     let xs = (0..n).map(|j| [x[3 * j], x[3 * j + 1], x[3 * j + 2]]).collect();
-    Ok(PileSolution { x: xs, active: active.into_iter().zip(lam).collect(), pivots, optimal })
+    Ok(PileSolution {
+        x: xs,
+        active: active.into_iter().zip(lam).collect(),
+        pivots,
+        walked: restored.0,
+        cold: started_cold,
+        optimal,
+    })
 }
 
 /// Row `s` takes the place of the active row at position `p` (`z` is
@@ -1453,9 +1485,9 @@ fn start_base(rows: &[PileRow], order: Vec<usize>, lu: Option<LuBase>, n: usize)
 /// least cost in force per unit (the dual ratio test, forces clamped at 0,
 /// Harris's two passes) leaves, and the point moves along that release
 /// until the entering row holds. Every other active row stays exact. Returns the new active set,
-/// the exchanges and the work spent, or `None` when it cannot (no release
-/// raises the row, a singular update, the budget): the caller then starts
-/// cold.
+/// or `None` when it cannot (no release raises the row, a singular update,
+/// the budget): the caller then starts cold. Either way the exchanges and
+/// the work spent are added to `spent` (an abandoned walk is paid for too).
 fn restore_feasibility(
     c: &[[f64; 3]],
     rows: &[PileRow],
@@ -1463,7 +1495,8 @@ fn restore_feasibility(
     lu: Option<LuBase>,
     mut x: Vec<f64>,
     budget: Budget,
-) -> Option<(Vec<usize>, u32, u64)> {
+    spent: &mut (u32, u64),
+) -> Option<Vec<usize>> {
     let n = c.len();
     let n3 = 3 * n;
     let (mut active, mut base) = start_base(rows, order, lu, n)?;
@@ -1489,8 +1522,7 @@ fn restore_feasibility(
     let row_norm = row_norms(rows);
     let cvec: Vec<f64> = c.iter().flatten().copied().collect();
     let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    let (mut pivots, mut work) = (0u32, 0u64);
-    while pivots < budget.pivots && work < budget.work {
+    while spent.0 < budget.pivots && spent.1 < budget.work {
         // Entering: the most violated row (scaled by its coefficients).
         let mut enter: Option<(usize, f64)> = None;
         for (id, r) in rows.iter().enumerate() {
@@ -1502,9 +1534,9 @@ fn restore_feasibility(
                 enter = Some((id, v));
             }
         }
-        work = work.saturating_add(rows.len() as u64 + n3 as u64 * (upd.len() as u64 + 4));
+        spent.1 = spent.1.saturating_add(rows.len() as u64 + n3 as u64 * (upd.len() as u64 + 4));
         let Some((r, _)) = enter else {
-            return Some((active, pivots, work));
+            return Some(active);
         };
         // How releasing each active row moves row r (α = B⁻ᵀ a_r), and
         // what each release costs (the forces λ = B⁻ᵀ c).
@@ -1558,7 +1590,7 @@ fn restore_feasibility(
         if !exchange(rows, &mut base, &mut upd, &mut active, &mut in_active, (p, r), z, false) {
             return None;
         }
-        pivots += 1;
+        spent.0 += 1;
         if upd.len() >= REFACTOR_INTERVAL {
             // Afresh, at the exact point of the new active set.
             (active, base, x) = afresh(&active)?;
@@ -1665,7 +1697,7 @@ mod tests {
         let violation = narrow.iter().map(|r| r.rhs - row_dot(r, &old)).fold(0.0f64, f64::max);
         assert!(violation > 100.0 * WARM_START_TOL_M, "the old point is not far outside: {violation}");
         let ids: Vec<usize> = first.active.iter().map(|&(id, _)| id).collect();
-        let budget = Budget { pivots: 200, work: u64::MAX };
+        let budget = Budget::new(200, u64::MAX);
         let warm = solve_pile_from(&c, &narrow, Some(&ids), budget).unwrap();
         let cold = solve_pile_from(&c, &narrow, None, budget).unwrap();
         assert!(warm.optimal && cold.optimal, "{warm:?} {cold:?}");
@@ -1673,8 +1705,12 @@ mod tests {
         // row accepts.
         let (order, lu, x) = active_point(&c, &narrow, &ids, 3, false).unwrap();
         assert!(narrow.iter().any(|r| row_dot(r, &x) < r.rhs - WARM_START_TOL_M));
-        let (active, exchanges, _) = restore_feasibility(&c, &narrow, order, lu, x, budget).unwrap();
+        let mut spent = (0, 0);
+        let active = restore_feasibility(&c, &narrow, order, lu, x, budget, &mut spent).unwrap();
+        let exchanges = spent.0;
         assert!(exchanges >= 1);
+        assert!(!warm.cold && warm.walked == exchanges, "{warm:?}");
+        assert!(cold.cold && cold.walked == 0, "{cold:?}");
         let (_, _, back) = active_point(&c, &narrow, &active, 3, false).unwrap();
         for r in &narrow {
             assert!(row_dot(r, &back) >= r.rhs - 1e-12, "{r:?}");
@@ -1686,6 +1722,28 @@ mod tests {
             assert!(row_dot(r, &flat) >= r.rhs - FEASIBILITY_TOL_M - 2.0 * DEGENERACY_SHIFT_M, "{r:?}");
         }
         assert!(warm.active.iter().all(|&(_, l)| l >= -1e-12), "{:?}", warm.active);
+    }
+
+    #[test]
+    fn an_abandoned_walk_starts_cold_and_its_exchanges_are_counted() {
+        // The staircase's walk (above) takes at least one exchange; with a
+        // walk budget of none it is abandoned at once for the cold start,
+        // and with one too small it is abandoned after spending it: both
+        // reach the cold start's optimum, and the second pays for its walk.
+        let (c, wide) = staircase(0.05);
+        let first = solve_pile(&c, &wide, 200).unwrap();
+        let (_, narrow) = staircase(0.002);
+        let ids: Vec<usize> = first.active.iter().map(|&(id, _)| id).collect();
+        let cold = solve_pile_from(&c, &narrow, None, Budget::new(200, u64::MAX)).unwrap();
+        let full = solve_pile_from(&c, &narrow, Some(&ids), Budget::new(200, u64::MAX)).unwrap();
+        assert!(!full.cold && full.walked >= 1, "{full:?}");
+        for walk in [0, full.walked - 1] {
+            let cut = solve_pile_from(&c, &narrow, Some(&ids), Budget { walk, ..Budget::new(200, u64::MAX) }).unwrap();
+            assert!(cut.cold && cut.optimal, "walk budget {walk}: {cut:?}");
+            assert_eq!(cut.walked, walk, "walk budget {walk}");
+            assert_eq!(cut.pivots, cold.pivots + walk, "walk budget {walk}");
+            assert_eq!(cut.x, cold.x, "walk budget {walk}");
+        }
     }
 
     #[test]
@@ -1756,7 +1814,7 @@ mod tests {
         assert!(active_point(&c, &rows, &warm, 3, false).is_none());
         let (_, _, x) = active_point(&c, &rows, &warm, 3, true).expect("a repaired point");
         assert!(x.iter().all(|v| v.is_finite()));
-        let budget = Budget { pivots: 200, work: u64::MAX };
+        let budget = Budget::new(200, u64::MAX);
         let from = solve_pile_from(&c, &rows, Some(&warm), budget).unwrap();
         let cold = solve_pile_from(&c, &rows, None, budget).unwrap();
         assert!(from.optimal && cold.optimal, "{from:?} {cold:?}");
