@@ -195,17 +195,18 @@ test('bad options and bad poses raise typed errors', () => {
 });
 
 test('mode believable reports the items not yet at rest (thick pile, seed 1)', () => {
-  // Natively `messypile deal --family thick --count 52` (seed 1) leaves 3
+  // Natively `messypile deal --family thick --count 52` (seed 1) leaves 2
   // items held by trust-region bounds (12 before session 5's new-overlap
   // penalty, which rejects more of this pile's steps; 18 before session 7's
   // closing rounds, 19 with them until session 8's explicit inverse for
   // small LPs rounded this pile's path another way, 18 until session 9's
   // restoration of every candidate let this pile converge in 12 rounds,
   // 3 since a stop with held items reopens their trust regions and runs
-  // the pile to its round bound); the module must say the same.
+  // the pile to its round bound, 2 since session 15's side contacts); the
+  // module must say the same.
   const items = mp.scene('thick', 52, 1);
   const out = mp.layoutPile(items, { mode: 'believable' });
-  assert.equal(out.report.unsettled, 3);
+  assert.equal(out.report.unsettled, 2);
   assert.equal(out.report.restarted, false);
 });
 

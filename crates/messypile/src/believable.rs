@@ -14,6 +14,12 @@
 //!   sides a tilt turns up), the lower surface its down-facing faces; over
 //!   each cell where one face of each overlaps, the gap is linear, so the
 //!   condition holds exactly when it holds at the cell's corners;
+//! * **side contacts**: where two boxes, one of them thick, are apart by
+//!   less than [`SIDE_CONTACT_GAP_M`] across a steep separating axis
+//!   (closer to horizontal than [`FACE_MIN_NORMAL_Y`]) that rises from the
+//!   earlier item to the later, the later one's corners stay beyond the
+//!   earlier one's along that axis, in place of the pair's rows (below,
+//!   Side contacts);
 //! * **bounds**: a trust region on each slope.
 //!
 //! Heights of tilted faces are nonlinear in `θ`; each row is linearised at
@@ -105,6 +111,28 @@
 //! seeds) 17 → 45 of 6 800 (112 when such a rejection shrank every trust
 //! region, as any other does: one pile whose first steps made a new
 //! overlap went 0 → 96 items out, crawling on with all its regions small).
+//!
+//! **Side contacts.** The pair rows say "the later item on or above the
+//! earlier one over their shadows' overlap", and faces steeper than
+//! [`FACE_MIN_NORMAL_Y`] have none. Two boxes side by side fit neither: a
+//! die that leans its side face on another die's top edge had no row
+//! there, so every LP step dropped it onto what lay below and restoration
+//! lifted it back (the report's thick pile of 10, k = 3: three items out of
+//! equilibrium), and a later die beside an earlier one on a slope, partly
+//! under its overhang, was told to climb over it. Where the exact
+//! separating axis of such a pair ([`crate::check::separation`]) is steep
+//! and rises from the earlier item to the later, the rows are that
+//! separation, corner against corner ([`SIDE_CORNER_BAND_M`]), linearised
+//! in both items' θ; their multipliers are forces along the axis. An axis
+//! that falls from the earlier item to the later cannot be kept by raising
+//! the later one, and the LP's cold start (each item on its own rows, the
+//! items below fixed where their own rows put them) then found no feasible
+//! point for it. Measured (the exact-cone check, items out of equilibrium
+//! and not reported past friction, the report's seeds, 42 piles each):
+//! thick 10 10 → 12, thick 52 283 → 225 (out of equilibrium 534 → 486,
+//! held by a bound 190 → 147), thick 100 938 → 881, mixed 100 191 → 105;
+//! with axes of either sense, thick 52 711; only axes rising by more than
+//! 0.02, thick 52 249; piles of cards alone have no such rows.
 //!
 //! **Restoration.** Every candidate (of the frictionless SLP and of the
 //! polish) is first lifted, item by item in placement order, straight up
@@ -289,6 +317,7 @@ use crate::mass::SeedMassParams;
 use crate::pile_lp::{solve_pile_with, Budget, PileRow};
 use crate::polygon::ConvexPolygon;
 use crate::spatial::{polygon_bounds, Bounds2, Grid, GrowingGrid};
+use crate::tolerance::LINEAR_SLOP_M;
 
 /// Items no thicker than this fraction of their smaller horizontal size
 /// are thin (dimensionless): the vertical-force polish linearises their
@@ -751,6 +780,13 @@ enum RowKind {
     },
     /// A slope bound (0: +a, 1: −a, 2: +b, 3: −b).
     Bound(usize),
+    /// Corner `corners.0` of the item beyond corner `corners.1` of `below`
+    /// along `axis` (a side contact, `push_side_rows`).
+    Side {
+        below: usize,
+        corners: (usize, usize),
+        axis: Vec3,
+    },
 }
 
 /// A previous round's contact row is found again at the nearest corner of
@@ -781,6 +817,10 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
         let found = match *k {
             RowKind::Table(c) => (lo..lo + 4).find(|&id| matches!(kinds[id], RowKind::Table(cc) if cc == c)),
             RowKind::Bound(b) => (lo + 4..lo + 9).find(|&id| matches!(kinds[id], RowKind::Bound(bb) if bb == b)),
+            RowKind::Side { below, corners, .. } => (lo..hi).find(|&id| {
+                !taken[id]
+                    && matches!(kinds[id], RowKind::Side { below: b, corners: c, .. } if b == below && c == corners)
+            }),
             RowKind::Pair { below, point, faces } => {
                 // The nearest row of the same lower item and faces; failing
                 // that (the face pair or the lower item can change between
@@ -829,6 +869,53 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
     Some(out)
 }
 
+/// Two boxes, one of them thick, closer than this (metres) across a steep
+/// separating axis get side-contact rows (module doc, Side contacts): about what one SLP step can move a die's corner (a
+/// 16 mm die tilting by the initial trust region, 0.1, moves it 1.6 mm).
+pub const SIDE_CONTACT_GAP_M: f64 = 0.002;
+
+/// The corners of each box within this of its extreme along the axis take
+/// part in a side contact's rows (metres): a face's four corners, an
+/// edge's two, at the tilts where a face is nearly square to the axis.
+pub const SIDE_CORNER_BAND_M: f64 = 0.0005;
+
+/// Rows "j's corners beyond i's along `axis`" (the separating axis of i and
+/// j, pointing from i to j), linearised in both items' θ: for every corner
+/// of j near its lowest along the axis and every corner of i near its
+/// highest ([`SIDE_CORNER_BAND_M`]).
+fn push_side_rows(
+    items: &[Item],
+    i: usize,
+    j: usize,
+    fs: &[Faces],
+    axis: Vec3,
+    rows: &mut Vec<PileRow>,
+    kinds: &mut Vec<RowKind>,
+) {
+    let proj = |it: usize, k: usize, c: usize| axis.dot(fs[it].poses[k].transform_point(items[it].bbox.corners()[c]));
+    let grad = |it: usize, c: usize| {
+        let ga = (proj(it, 1, c) - proj(it, 2, c)) / (2.0 * SLOPE_STEP);
+        let gb = (proj(it, 3, c) - proj(it, 4, c)) / (2.0 * SLOPE_STEP);
+        [ga, gb, axis.y]
+    };
+    let lo_j = (0..8).map(|c| proj(j, 0, c)).fold(f64::INFINITY, f64::min);
+    let hi_i = (0..8).map(|c| proj(i, 0, c)).fold(f64::NEG_INFINITY, f64::max);
+    for cj in (0..8).filter(|&c| proj(j, 0, c) <= lo_j + SIDE_CORNER_BAND_M) {
+        for ci in (0..8).filter(|&c| proj(i, 0, c) >= hi_i - SIDE_CORNER_BAND_M) {
+            let gj = grad(j, cj);
+            let gi = grad(i, ci);
+            rows.push(PileRow {
+                up: j,
+                down: Some(i),
+                g_up: gj,
+                g_down: gi.map(|x| -x),
+                rhs: proj(i, 0, ci) - proj(j, 0, cj),
+            });
+            kinds.push(RowKind::Side { below: i, corners: (cj, ci), axis });
+        }
+    }
+}
+
 /// Builds the linearised rows at `th` (in increments δθ), with pruning.
 fn build_rows(
     items: &[Item],
@@ -858,6 +945,7 @@ fn build_rows(
         })
         .collect();
     let grid = Grid::new(&bounds);
+    let obbs: Vec<Obb> = items.iter().zip(&fs).map(|(it, f)| Obb::new(it, f.poses[0])).collect();
     let mut reach_sum = 0.0;
     // Per-item scratch, kept across items.
     let mut uncovered: Vec<ConvexPolygon> = Vec::new();
@@ -932,7 +1020,20 @@ fn build_rows(
                 rows.push(PileRow { up: j, down: Some(i), g_up, g_down, rhs: hf - hg });
                 kinds.push(RowKind::Pair { below: i, point: v, faces: (fi.id, gj.id) });
             };
-            if touched {
+            // Two boxes, one of them thick, apart (or touching) across a
+            // steep axis that rises from i to j: a side contact, which the
+            // shadow-overlap rows ("j over i") get wrong; rows on that axis
+            // instead (module doc, Side contacts).
+            let side = if is_thin(&items[i]) && is_thin(item) {
+                None
+            } else {
+                let (gap, axis) = separation(&obbs[i], &obbs[j]);
+                (gap > -LINEAR_SLOP_M && gap < SIDE_CONTACT_GAP_M && axis.y > 0.0 && axis.y < FACE_MIN_NORMAL_Y)
+                    .then_some(axis)
+            };
+            if let Some(axis) = side {
+                push_side_rows(items, i, j, &fs, axis, rows, kinds);
+            } else if touched {
                 pair_points.clear();
                 let sides = fs[i].tilt + fs[j].tilt > SIDE_FACE_TILT_SUM;
                 for fi in fs[i].up.iter().filter(|f| sides || !f.side) {
@@ -1762,6 +1863,12 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                 let y = Plane::from_point_normal(poses[r.up].transform_point(items[r.up].bbox.min), poses[r.up].up())
                     .height_at(point);
                 per[r.up].push(ContactForce { below: Some(below), point: point.with_y(y), force: l });
+            }
+            RowKind::Side { below, corners, axis } => {
+                // The multiplier is the force along the axis; its vertical
+                // part, as for every other contact.
+                let point = poses[r.up].transform_point(items[r.up].bbox.corners()[corners.0]);
+                per[r.up].push(ContactForce { below: Some(below), point, force: l * axis.y });
             }
             RowKind::Bound(_) => {
                 if l > UNSETTLED_FORCE * items[r.up].mass && !held[r.up] {

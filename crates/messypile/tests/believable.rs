@@ -167,6 +167,9 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+// Session 15: side contacts (two boxes, one thick, across a steep axis
+// rising from the earlier to the later) get rows on that axis; piles with
+// tiles, tokens or dice only (was 0x707c_33e2_7d14_e62a).
 // Session 13: edges that cross at a sine below `CROSSING_MIN_SINE` (0.05)
 // keep the fixed point's row; card piles only (was 0x83e4_81d4_6e83_bb8d).
 // Session 12: in piles of cards alone, rows between cards follow the
@@ -179,7 +182,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0x707c_33e2_7d14_e62a;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x9f99_005b_bc35_7fbd;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -478,6 +481,27 @@ fn report_pile(family: Family, count: usize, k: u64) -> (messypile::believable::
 
 fn report_thick_52(k: u64) -> (messypile::believable::BelievableReport, Vec<usize>) {
     report_pile(Family::Thick, 52, k)
+}
+
+#[test]
+fn thick_10_report_pile_3_rests_a_die_against_a_dies_side() {
+    // `messypile report`'s thick pile of 10 with k = 3: die 7 leans its
+    // side face (6° of tilt, normal y 0.11) on die 4. Faces that steep had
+    // no rows, so every LP step dropped die 7 9.5 mm onto the token below,
+    // restoration lifted it back onto die 4's edge, and the rejections
+    // shrank every trust region: dice 5 and 7 and tile 9 ended out of
+    // equilibrium. With rows on the pair's separating axis (side contacts)
+    // die 7 rests on the token, pressed against die 4's side.
+    let items = Family::Thick.generate(10, 4 * 0x9E37_79B9 + 10);
+    assert!(items[4].id == "die4" && items[7].id == "die7", "{:?}", items.iter().map(|i| &i.id).collect::<Vec<_>>());
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let against = out.items[7].contacts.iter().filter(|c| c.below == Some(4) && c.force > 0.0).count();
+    assert!(against > 0, "die 7's contacts: {:?}", out.items[7].contacts);
+    let poses: Vec<Pose3> = out.poses().collect();
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    for i in [5, 7, 9] {
+        assert!(!e.not_in_equilibrium.contains(&i), "item {i} out of equilibrium: {:?}", e.not_in_equilibrium);
+    }
 }
 
 #[test]
