@@ -130,9 +130,10 @@
 //! point for it. Measured (the exact-cone check, items out of equilibrium
 //! and not reported past friction, the report's seeds, 42 piles each):
 //! thick 10 10 → 12, thick 52 283 → 225 (out of equilibrium 534 → 486,
-//! held by a bound 190 → 147), thick 100 938 → 881, mixed 100 191 → 105;
-//! with axes of either sense, thick 52 711; only axes rising by more than
-//! 0.02, thick 52 249; piles of cards alone have no such rows.
+//! held by a bound 190 → 147), thick 100 938 → 881, thick 200 (34 piles)
+//! 2 203 → 1 933, mixed 100 191 → 105, mixed 200 322 → 319; with axes of
+//! either sense, thick 52 711; only axes rising by more than 0.02, thick
+//! 52 249; piles of cards alone have no such rows.
 //!
 //! **Restoration.** Every candidate (of the frictionless SLP and of the
 //! polish) is first lifted, item by item in placement order, straight up
@@ -875,8 +876,14 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
 pub const SIDE_CONTACT_GAP_M: f64 = 0.002;
 
 /// The corners of each box within this of its extreme along the axis take
-/// part in a side contact's rows (metres): a face's four corners, an
-/// edge's two, at the tilts where a face is nearly square to the axis.
+/// part in a side contact's rows (metres): a face's four corners where the
+/// face is nearly square to the axis, an edge's two. Measured (items out
+/// of equilibrium and not reported past friction, the report's seeds, 42
+/// piles each), 0.2, 0.5, 1 and 2 mm: thick 52 230, 225, 211, 226; mixed
+/// 100 104, 105, 105, –; at 0.5 and 1 mm thick 10 12 and 12, thick 100 881
+/// and 847, but thick 200 (34 piles) 1 933 and 2 132 (3 039 and 3 190 over
+/// the three thick counts). The gap ([`SIDE_CONTACT_GAP_M`]) 1, 2 and 4 mm:
+/// thick 52 228, 225, 244; mixed 100 105 at each.
 pub const SIDE_CORNER_BAND_M: f64 = 0.0005;
 
 /// Rows "j's corners beyond i's along `axis`" (the separating axis of i and
