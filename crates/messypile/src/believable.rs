@@ -378,7 +378,9 @@ pub struct ContactForce {
     /// (the item's `mass` times g): the LP multiplier of the vertical gap at
     /// `point`. Between two cards of a polished pile (module doc) the force
     /// is vertical; otherwise it acts along the normal of the face below
-    /// and its horizontal part is held by the item's fixed 2D pose.
+    /// (at a side contact, module doc, along the two boxes' separating
+    /// axis, `point` then the item's corner there) and its horizontal part
+    /// is held by the item's fixed 2D pose.
     pub force: f64,
 }
 
