@@ -873,8 +873,9 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
 }
 
 /// Two boxes, one of them thick, closer than this (metres) across a steep
-/// separating axis get side-contact rows (module doc, Side contacts): about what one SLP step can move a die's corner (a
-/// 16 mm die tilting by the initial trust region, 0.1, moves it 1.6 mm).
+/// separating axis get side-contact rows (module doc, Side contacts):
+/// about what one SLP step can move a die's corner (a 16 mm die tilting by
+/// the initial trust region, 0.1, moves it 1.6 mm).
 pub const SIDE_CONTACT_GAP_M: f64 = 0.002;
 
 /// The corners of each box within this of its extreme along the axis take
