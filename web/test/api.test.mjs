@@ -211,10 +211,11 @@ test('mode believable reports the items not yet at rest (thick pile, seed 1)', (
 });
 
 test('mode believable says when it ran once more from where its exact passes left it', () => {
-  // The report's thick pile k = 3 of 52 (seed 4 × 0x9E3779B9 + 52): its
-  // first run ended with dice hanging over what its LP said held them;
-  // natively `BelievableReport::restarted` (tests/believable.rs).
-  const items = mp.scene('thick', 52, 4 * 0x9e3779b9 + 52);
+  // The report's thick pile k = 20 of 52 (seed 21 × 0x9E3779B9 + 52): its
+  // first run ends with items the exact passes move; natively
+  // `BelievableReport::restarted` (tests/believable.rs; k = 3 until
+  // session 15's side contacts, since which its first run suffices).
+  const items = mp.scene('thick', 52, 21 * 0x9e3779b9 + 52);
   const out = mp.layoutPile(items, { mode: 'believable' });
   assert.equal(out.report.restarted, true);
   assert.ok(out.report.maxSettle < 1e-6 && out.report.maxLift < 1e-6);

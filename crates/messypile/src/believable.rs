@@ -16,7 +16,7 @@
 //!   condition holds exactly when it holds at the cell's corners;
 //! * **side contacts**: where two boxes, one of them thick, are apart by
 //!   less than [`SIDE_CONTACT_GAP_M`] across a steep separating axis
-//!   (closer to horizontal than [`FACE_MIN_NORMAL_Y`]) that rises from the
+//!   (closer to horizontal than [`SIDE_MAX_NORMAL_Y`]) that rises from the
 //!   earlier item to the later, the later one's corners stay beyond the
 //!   earlier one's along that axis, in place of the pair's rows (below,
 //!   Side contacts);
@@ -131,9 +131,12 @@
 //! and not reported past friction, the report's seeds, 42 piles each):
 //! thick 10 10 → 12, thick 52 283 → 225 (out of equilibrium 534 → 486,
 //! held by a bound 190 → 147), thick 100 938 → 881, thick 200 (34 piles)
-//! 2 203 → 1 933, mixed 100 191 → 105, mixed 200 322 → 319; with axes of
-//! either sense, thick 52 711; only axes rising by more than 0.02, thick
-//! 52 249; piles of cards alone have no such rows.
+//! 2 203 → 1 933, mixed 100 191 → 105, mixed 200 322 → 319, with axes
+//! steeper than [`FACE_MIN_NORMAL_Y`] (0.2); with axes steeper than
+//! [`SIDE_MAX_NORMAL_Y`] (0.5), as now: thick 52 217, thick 100 749, thick
+//! 200 1 717, mixed 100 98, thick 10 13. With axes of either sense, thick
+//! 52 711; only axes rising by more than 0.02, thick 52 249. Piles of
+//! cards alone have no such rows.
 //!
 //! **Restoration.** Every candidate (of the frictionless SLP and of the
 //! polish) is first lifted, item by item in placement order, straight up
@@ -878,6 +881,17 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
 /// the initial trust region, 0.1, moves it 1.6 mm).
 pub const SIDE_CONTACT_GAP_M: f64 = 0.002;
 
+/// A separating axis closer to horizontal than this (its y component)
+/// makes two boxes a side contact (module doc, Side contacts): a die
+/// beside a die on a card tilted 15° is separated by an axis of y 0.26,
+/// where the pair's faces still have rows ([`FACE_MIN_NORMAL_Y`], 0.2),
+/// but rows that say "the later one on top". Measured (items out of
+/// equilibrium and not reported past friction, the report's seeds), 0.2,
+/// 0.35, 0.5 and 0.7: thick 52 (42 piles) 225, 226, 217, 227; thick 100
+/// (42) 881, –, 749, 784; thick 200 (34) 1 933, –, 1 717, –; mixed 100
+/// (42) 105, –, 98, –; thick 10 (42) 12, –, 13, –.
+pub const SIDE_MAX_NORMAL_Y: f64 = 0.5;
+
 /// The corners of each box within this of its extreme along the axis take
 /// part in a side contact's rows (metres): a face's four corners where the
 /// face is nearly square to the axis, an edge's two. Measured (items out
@@ -1038,7 +1052,7 @@ fn build_rows(
                 None
             } else {
                 let (gap, axis) = separation(&obbs[i], &obbs[j]);
-                (gap > -LINEAR_SLOP_M && gap < SIDE_CONTACT_GAP_M && axis.y > 0.0 && axis.y < FACE_MIN_NORMAL_Y)
+                (gap > -LINEAR_SLOP_M && gap < SIDE_CONTACT_GAP_M && axis.y > 0.0 && axis.y < SIDE_MAX_NORMAL_Y)
                     .then_some(axis)
             };
             if let Some(axis) = side {

@@ -525,11 +525,20 @@ fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
     // SLP ended with dice over the dice its LP said held them (one 14 mm),
     // the settling pass lowered them by up to 51 mm, and 39 items were out
     // of equilibrium and not past friction. Run once more from there, the
-    // pile's contacts are its own: 6.
+    // pile's contacts were its own: 6. Since session 15's side contacts its
+    // first run leaves nothing for the exact passes (its largest settle
+    // 0.4 µm) and needs no second: 14 items out, not past friction (the
+    // sum over the report's 42 thick piles of 52 fell, 225 → 217; this pile
+    // rose).
     let (report, not_past) = report_thick_52(3);
+    assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
+    assert!(not_past.len() <= 16, "out of equilibrium, not past friction: {not_past:?}");
+    // The restart itself, on a pile that still takes it (k = 20: 52 rounds
+    // over both runs, 5 items out and not past friction).
+    let (report, not_past) = report_thick_52(20);
     assert!(report.restarted, "{report:?}");
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
-    assert!(not_past.len() <= 10, "out of equilibrium, not past friction: {not_past:?}");
+    assert!(not_past.len() <= 8, "out of equilibrium, not past friction: {not_past:?}");
 }
 
 #[test]
