@@ -916,25 +916,27 @@ fn push_side_rows(
     rows: &mut Vec<PileRow>,
     kinds: &mut Vec<RowKind>,
 ) {
-    let proj = |it: usize, k: usize, c: usize| axis.dot(fs[it].poses[k].transform_point(items[it].bbox.corners()[c]));
+    // Along the axis: every corner at the current pose (the faces' own
+    // corners), and the slope gradient of the corners that take part.
+    let at = |it: usize| fs[it].world[0].map(|p| axis.dot(p));
     let grad = |it: usize, c: usize| {
-        let ga = (proj(it, 1, c) - proj(it, 2, c)) / (2.0 * SLOPE_STEP);
-        let gb = (proj(it, 3, c) - proj(it, 4, c)) / (2.0 * SLOPE_STEP);
-        [ga, gb, axis.y]
+        let local = items[it].bbox.corners()[c];
+        let proj = |k: usize| axis.dot(fs[it].poses[k].transform_point(local));
+        [(proj(1) - proj(2)) / (2.0 * SLOPE_STEP), (proj(3) - proj(4)) / (2.0 * SLOPE_STEP), axis.y]
     };
-    let lo_j = (0..8).map(|c| proj(j, 0, c)).fold(f64::INFINITY, f64::min);
-    let hi_i = (0..8).map(|c| proj(i, 0, c)).fold(f64::NEG_INFINITY, f64::max);
-    for cj in (0..8).filter(|&c| proj(j, 0, c) <= lo_j + SIDE_CORNER_BAND_M) {
-        for ci in (0..8).filter(|&c| proj(i, 0, c) >= hi_i - SIDE_CORNER_BAND_M) {
-            let gj = grad(j, cj);
-            let gi = grad(i, ci);
-            rows.push(PileRow {
-                up: j,
-                down: Some(i),
-                g_up: gj,
-                g_down: gi.map(|x| -x),
-                rhs: proj(i, 0, ci) - proj(j, 0, cj),
-            });
+    let (pj, pi) = (at(j), at(i));
+    let lo_j = pj.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi_i = pi.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mut front_i: [(usize, [f64; 3]); 8] = [(0, [0.0; 3]); 8];
+    let mut n_i = 0;
+    for ci in (0..8).filter(|&c| pi[c] >= hi_i - SIDE_CORNER_BAND_M) {
+        front_i[n_i] = (ci, grad(i, ci));
+        n_i += 1;
+    }
+    for cj in (0..8).filter(|&c| pj[c] <= lo_j + SIDE_CORNER_BAND_M) {
+        let gj = grad(j, cj);
+        for &(ci, gi) in &front_i[..n_i] {
+            rows.push(PileRow { up: j, down: Some(i), g_up: gj, g_down: gi.map(|x| -x), rhs: pi[ci] - pj[cj] });
             kinds.push(RowKind::Side { below: i, corners: (cj, ci), axis });
         }
     }
@@ -969,7 +971,13 @@ fn build_rows(
         })
         .collect();
     let grid = Grid::new(&bounds);
-    let obbs: Vec<Obb> = items.iter().zip(&fs).map(|(it, f)| Obb::new(it, f.poses[0])).collect();
+    // Boxes for the side contacts' separating axes; a pile of cards alone
+    // has none (module doc, Side contacts).
+    let obbs: Vec<Obb> = if items.iter().all(is_thin) {
+        Vec::new()
+    } else {
+        items.iter().zip(&fs).map(|(it, f)| Obb::new(it, f.poses[0])).collect()
+    };
     let mut reach_sum = 0.0;
     // Per-item scratch, kept across items.
     let mut uncovered: Vec<ConvexPolygon> = Vec::new();
