@@ -2,7 +2,7 @@
 //! layout, and of every scene family × count × mode side by side.
 
 use messypile::check::{measure, Measures, CONTACT_TOLERANCE_M};
-use messypile::equilibrium::{equilibrium, Equilibrium, EquilibriumParams};
+use messypile::equilibrium::{equilibrium, equilibrium_holding, Equilibrium, EquilibriumParams};
 use messypile::{layout_pile, Config, Family, Item, Mode, Pile, Pose3};
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -107,6 +107,10 @@ struct Row {
     not_eq: usize,
     /// Of `not_eq`, those the layout did not report past the friction angle.
     not_eq_unreported: usize,
+    /// Items not reported past the friction angle that are out of
+    /// equilibrium with the reported ones held where they are
+    /// ([`equilibrium_holding`]).
+    not_eq_given_held: usize,
     tilts: Vec<f64>,
     times: Vec<f64>,
 }
@@ -136,9 +140,9 @@ pub fn run_report(plan: &ReportPlan) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | of them not reported past friction | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
+        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | of them not reported past friction | out with those reported held | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut total_piles = 0usize;
     for &family in &plan.families {
         for &count in &plan.counts {
@@ -162,6 +166,13 @@ pub fn run_report(plan: &ReportPlan) -> String {
                     row.not_eq += m.equilibrium.not_in_equilibrium.len();
                     row.not_eq_unreported +=
                         m.equilibrium.not_in_equilibrium.iter().filter(|i| !out.past_friction.contains(i)).count();
+                    row.not_eq_given_held += if out.past_friction.is_empty() {
+                        m.equilibrium.not_in_equilibrium.len()
+                    } else {
+                        equilibrium_holding(pile.items(), &poses, EquilibriumParams::default(), &out.past_friction)
+                            .not_in_equilibrium
+                            .len()
+                    };
                     row.tilts.extend(m.measures.items.iter().map(|i| i.tilt.to_degrees()));
                 }
                 total_piles += row.piles;
@@ -169,7 +180,7 @@ pub fn run_report(plan: &ReportPlan) -> String {
                 row.times.sort_by(f64::total_cmp);
                 let _ = writeln!(
                     s,
-                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {:.2} | {:.2} | {:.2} | {:.0} |",
+                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.0} |",
                     row.piles,
                     fmt_um(row.max_pen),
                     fmt_um(row.max_below),
@@ -179,6 +190,7 @@ pub fn run_report(plan: &ReportPlan) -> String {
                     row.not_eq,
                     row.items,
                     row.not_eq_unreported,
+                    row.not_eq_given_held,
                     percentile(&row.tilts, 0.5),
                     percentile(&row.tilts, 0.95),
                     row.tilts.last().copied().unwrap_or(0.0),

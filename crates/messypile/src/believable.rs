@@ -52,16 +52,15 @@
 //! each 0.3 % out of balance (`imbalance` ≈ 0.003 > 1e-3), a 200-card fan
 //! with 170 of 200 (seed 1). So once the frictionless SLP has converged
 //! (or nearly: [`POLISH_START_STEP`]),
-//! the rows between thin items ([`THIN_ITEM_RATIO`]: cards) are
-//! linearised again as the vertical displacement of the material point at
-//! each contact (central differences of the material point, not of the
-//! face's height at a fixed table point): each multiplier is then a
-//! *vertical* force, whose horizontal part is zero, so nothing is left for
-//! the 2D poses to take and the LP's balance of vertical forces and torques
-//! is the whole 3D balance (friction holds any vertical force on a face
-//! tilted less than atan μ). Rows between a thin and a thick item keep the
-//! normal force (one whose two ends disagreed would push one item
-//! horizontally and not the other). This linearisation of the gaps is
+//! the rows between faces are linearised again as the vertical
+//! displacement of the material point at each contact, on both of its
+//! ends (central differences of the material point, not of the face's
+//! height at a fixed table point): each multiplier is then a *vertical*
+//! force, whose horizontal part is zero, so nothing is left for the 2D
+//! poses to take and the LP's balance of vertical forces and torques is
+//! the whole 3D balance (friction holds any vertical force on a face
+//! tilted less than atan μ). A side contact's rows (below) keep their
+//! force along the separating axis. This linearisation of the gaps is
 //! exact only to first order in the slopes (it ignores the contact's
 //! horizontal slip), so it is not used from the flat start: from there,
 //! tall piles zig-zag (a 200-card fan did not converge in 24 rounds). And
@@ -76,11 +75,31 @@
 //! of 100, seeds 0–9, 19 → 0 of 1 000; fans of 200, six of the report's
 //! seeds, 591 → 102 of 1 200 (26 of them reported past friction); deals of
 //! 100 (seeds 0–9) 4 → 4, of 200 (seeds 0–5) 6 → 4; mixed piles of 52
-//! (seeds 0–41) 25 → 25, of 100 (seeds 0–9) 14 → 11; the thick family
-//! unchanged (its thick items are not thin, and most of its piles end at
-//! the round bound before any polish). Doubling the regions instead (as
-//! the plane phase does) left 0 of the 200-card deals' items out but 278
-//! of the fans'; no rule measured was best on both.
+//! (seeds 0–41) 25 → 25, of 100 (seeds 0–9) 14 → 11. Doubling the
+//! regions instead (as the plane phase does) left 0 of the 200-card deals'
+//! items out but 278 of the fans'; no rule measured was best on both.
+//!
+//! Until session 16 only rows between two thin items ([`THIN_ITEM_RATIO`])
+//! were polished, and a row between a thin and a thick item kept the
+//! normal force on both ends, so a tile or die on a card pushed the card
+//! sideways. Polishing every item's rows, and, in a pile with a thick
+//! item, giving up a polish that ends with more items held by a trust
+//! bound than the frictionless optimum had (as one that does not settle
+//! is given up), measured on the report's seeds (42 piles each, 34 at
+//! 200; items out of equilibrium and not reported past friction, and in
+//! brackets with the reported ones held,
+//! [`crate::equilibrium::equilibrium_holding`]): mixed 52 1 → 0 (1 → 0),
+//! mixed 100 98 → 54 (69 → 35), mixed 200 307 → 270 (233 → 199), thick
+//! 10 13 → 9 (11 → 8), thick 52 217 → 218 (122 → 129), thick 100 749 →
+//! 750 (497 → 496), thick 200 1 717 → 1 717. Without the second rule:
+//! mixed 100 (31), thick 10 (11), thick 52 (131; one pile 1 → 11, its
+//! polish ending with 13 items held). The thick family gains little
+//! because most of its piles end held by a bound, and no polish starts
+//! there (below; starting one anyway, thick 52 (129 → 200)). Piles of
+//! cards alone lay out as before: on them the second rule reverted
+//! polishes whose items were balanced (fans of 200, the report's 34:
+//! items out of equilibrium 163 → 175, every one of the 12 reported past
+//! friction; deals of 200 11 → 12).
 //!
 //! **The polish's tail.** Once its LPs make no exchange, the polish keeps
 //! one active set, and the poses it seeks are the root of those rows'
@@ -324,10 +343,13 @@ use crate::spatial::{polygon_bounds, Bounds2, Grid, GrowingGrid};
 use crate::tolerance::LINEAR_SLOP_M;
 
 /// Items no thicker than this fraction of their smaller horizontal size
-/// are thin (dimensionless): the vertical-force polish linearises their
-/// rows (module doc). A poker card is 0.005, a token 0.12, a tile 0.2, a
-/// die 1: the polish's first-order error grows with the thickness, and a
-/// thick item's side faces carry loads that are not vertical.
+/// are thin (dimensionless): cards. A poker card is 0.005, a token 0.12, a
+/// tile 0.2, a die 1. Only a pile of thin items alone gets rows that
+/// follow the contact's feature (module doc, Rows between cards), only two
+/// thin items get rows over an edge's strip, only a thin item's cold start
+/// foresees its loads, and only a pair with a thick item can have a side
+/// contact: a card's side faces are 0.3 mm tall. (Until session 16 the
+/// vertical-force polish, too, linearised only thin items' rows.)
 pub const THIN_ITEM_RATIO: f64 = 0.05;
 
 fn is_thin(item: &Item) -> bool {
@@ -673,15 +695,13 @@ struct Faces {
     /// Its box corners (`Box3::corners` order) at each of those poses (at
     /// the first only, copied, unless its rows follow features).
     world: [[Vec3; 8]; 5],
-    /// Its rows carry vertical forces (the polish, module doc).
-    vertical: bool,
     up: Vec<Face>,
     down: Vec<Face>,
     /// Projection of the whole box: the convex hull of its 8 corners.
     shadow: Option<ConvexPolygon>,
 }
 
-fn faces(item: &Item, th: Theta, vertical: bool, corners_at_all_poses: bool) -> Faces {
+fn faces(item: &Item, th: Theta, corners_at_all_poses: bool) -> Faces {
     let thetas = [
         th,
         [th[0] + SLOPE_STEP, th[1], th[2]],
@@ -700,7 +720,6 @@ fn faces(item: &Item, th: Theta, vertical: bool, corners_at_all_poses: bool) -> 
     }
     let mut up = Vec::new();
     let mut down = Vec::new();
-    let vertical = vertical && is_thin(item);
     for axis in 0..3 {
         for positive in [false, true] {
             let idx = face_corners(axis, positive);
@@ -744,7 +763,7 @@ fn faces(item: &Item, th: Theta, vertical: bool, corners_at_all_poses: bool) -> 
             }
         }
     }
-    Faces { tilt: poses[0].tilt(), poses, world: world5, vertical, up, down, shadow: shadow_of(&world) }
+    Faces { tilt: poses[0].tilt(), poses, world: world5, up, down, shadow: shadow_of(&world) }
 }
 
 /// Convex hull of the projected corners, as a polygon.
@@ -957,7 +976,7 @@ fn build_rows(
     // Feature rows (plane phase of a pile of cards, module doc) read every
     // box corner at all five poses; other rows only at the current one.
     let features = features && !vertical;
-    let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t, vertical, features)).collect();
+    let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t, features)).collect();
     // Candidate pairs: overlapping bounds of the shadows.
     // Heights do not matter for "overlap in the table plane": the boxes'
     // bounds in x and z, streamed most recent first by a grid (memory O(N);
@@ -1037,10 +1056,9 @@ fn build_rows(
                 uncovered.iter().zip(&uncovered_bounds).any(|(p, b)| near(b) && p.intersection(&si).is_some());
             // Row "j's face gj on or above i's face fi at v".
             let push_pair_row = |fi: &Face, gj: &Face, v: Vec2, rows: &mut Vec<PileRow>, kinds: &mut Vec<RowKind>| {
-                // Vertical forces only between two thin items: a row whose
-                // two ends disagree would push one item horizontally and
-                // not the other.
-                let vertical = fs[i].vertical && fs[j].vertical;
+                // In the polish, vertical forces (module doc): both ends
+                // alike, since a row whose two ends disagreed would push
+                // one item horizontally and not the other.
                 let (hf, gf) = fi.linear(&items[i], th[i], v, vertical, &fs[i].poses);
                 let (hg, gg) = gj.linear(item, th[j], v, vertical, &fs[j].poses);
                 // Between two thin items in the plane phase, the contact's
@@ -1764,11 +1782,10 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             // its 24 rounds changing the merit by < 1e-5 each).
             stalled = if iter > 0 && round.optimal && gain < STALLED_GAIN_M * total_mass { stalled + 1 } else { 0 };
             // The frictionless optimum: polish it (module doc), unless no
-            // thin item is tilted (flat, the two linearisations agree to
+            // item is tilted (flat, the two linearisations agree to
             // within slope × size: an aligned 52-card stack took 40 % longer
             // for a polish round that changed nothing).
-            let tilted_thin =
-                || items.iter().zip(&th).any(|(it, t)| is_thin(it) && t[0].abs().max(t[1].abs()) > POLISH_MIN_SLOPE);
+            let tilted = || th.iter().any(|t| t[0].abs().max(t[1].abs()) > POLISH_MIN_SLOPE);
             // Nor a pile some item of which a bound holds up: such polishes
             // ran all their rounds to be reverted (skipping them left every
             // equilibrium count measured the same: thick 52 seeds 0–11,
@@ -1777,7 +1794,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             // 52 35 → 27, deal 100 28 → 18).
             let held = || held_items(items, &rows, &kinds, &forces).next().is_some();
             let near = iter > 0 && round.optimal && biggest < POLISH_START_STEP;
-            if closing == 0 && !vertical && (near || stalled >= STALLED_ROUNDS) && tilted_thin() && !held() {
+            if closing == 0 && !vertical && (near || stalled >= STALLED_ROUNDS) && tilted() && !held() {
                 vertical = true;
                 for t in &mut trust {
                     *t = t.min(POLISH_TRUST_REGION);
@@ -1832,8 +1849,15 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             }
         }
     }
-    // A polish that did not settle: the frictionless optimum stands.
-    if vertical && !report.converged {
+    // A polish that did not settle, or (in a pile with a thick item) that
+    // ends with more items held by a trust bound than the frictionless
+    // optimum (module doc, The vertical-force polish): the frictionless
+    // optimum stands.
+    let held_in =
+        |forces: &[(usize, f64)], rows: &[PileRow], kinds: &[RowKind]| held_items(items, rows, kinds, forces).count();
+    let worse = !items.iter().all(is_thin)
+        && plane_best.as_ref().is_some_and(|p| held_in(&best.2, &best.3, &best.4) > held_in(&p.2, &p.3, &p.4));
+    if vertical && (!report.converged || worse) {
         if let Some(b) = plane_best.take() {
             best = b;
             polish_reverted = true;

@@ -80,6 +80,28 @@ pub struct Equilibrium {
 /// Tests a laid-out pile for static equilibrium.
 #[must_use]
 pub fn equilibrium(items: &[Item], poses: &[Pose3], params: EquilibriumParams) -> Equilibrium {
+    equilibrium_holding(items, poses, params, &[])
+}
+
+/// Tests a laid-out pile for static equilibrium with the items `held`
+/// (indices; any order, out-of-range ones ignored) fixed where they are,
+/// as the table is: their contacts push on the others as any support does
+/// (normal forces ≥ 0, inside the friction cone), but their own balance is
+/// not asked for. Their imbalance is reported as 0, and they are never in
+/// [`Equilibrium::not_in_equilibrium`].
+///
+/// Why: a layout reports the items that friction cannot hold
+/// ([`crate::Layout::past_friction`]), and the question for the rest is
+/// whether they stand *given* those. [`equilibrium`] cannot answer it: it
+/// minimises the total imbalance, and where a reported item's imbalance
+/// can be carried by it or by a neighbour at the same cost, the
+/// interior-point solver returns the centre of that optimal face, which
+/// splits it between them, so the neighbour is counted out too (the
+/// report's thick piles of 52: 217 items out and not reported past
+/// friction, 122 with the reported ones held; `messypile report` prints
+/// both).
+#[must_use]
+pub fn equilibrium_holding(items: &[Item], poses: &[Pose3], params: EquilibriumParams, held: &[usize]) -> Equilibrium {
     let b = boxes(items, poses);
     let cs = contacts(&b, params.contact_tolerance);
     let n = items.len();
@@ -110,15 +132,19 @@ pub fn equilibrium(items: &[Item], poses: &[Pose3], params: EquilibriumParams) -
     for (k, c) in cs.iter().enumerate() {
         by_component[find(&mut parent, c.b)].push(k);
     }
+    let mut is_held = vec![false; n];
+    for &i in held.iter().filter(|&&i| i < n) {
+        is_held[i] = true;
+    }
     let mut imbalance = vec![0.0; n];
     for root in 0..n {
         if members[root].is_empty() {
             continue;
         }
         let comp_contacts: Vec<&Contact> = by_component[root].iter().map(|&k| &cs[k]).collect();
-        let r = solve_component(items, &b, &members[root], &comp_contacts, params.friction);
+        let r = solve_component(items, &b, &members[root], &comp_contacts, params.friction, &is_held);
         for (&i, v) in members[root].iter().zip(r) {
-            imbalance[i] = v;
+            imbalance[i] = if is_held[i] { 0.0 } else { v };
         }
     }
     let not_in_equilibrium = (0..n).filter(|&i| !(imbalance[i] <= params.balance_tolerance)).collect();
@@ -126,7 +152,14 @@ pub fn equilibrium(items: &[Item], poses: &[Pose3], params: EquilibriumParams) -
 }
 
 /// The imbalance of each member of one component.
-fn solve_component(items: &[Item], b: &[Obb], members: &[usize], cs: &[&Contact], mu: f64) -> Vec<f64> {
+fn solve_component(
+    items: &[Item],
+    b: &[Obb],
+    members: &[usize],
+    cs: &[&Contact],
+    mu: f64,
+    is_held: &[bool],
+) -> Vec<f64> {
     if cs.is_empty() {
         // Nothing touches: the weight is unbalanced entirely.
         return vec![1.0; members.len()];
@@ -209,6 +242,13 @@ fn solve_component(items: &[Item], b: &[Obb], members: &[usize], cs: &[&Contact]
     }
     let mut q = vec![0.0; nlambda];
     q.resize(nvar, 1.0);
+    // A held member's balance is free: its slacks cost nothing (the same
+    // optimum as dropping its equations, which keeps the columns' layout).
+    for (k, &m) in members.iter().enumerate() {
+        if is_held[m] {
+            q[nlambda + 12 * k..nlambda + 12 * (k + 1)].fill(0.0);
+        }
+    }
     let p = CscMatrix::zeros((nvar, nvar));
     let mut cones = vec![SupportedConeT::ZeroConeT(neq), SupportedConeT::NonnegativeConeT(nslack)];
     cones.extend(core::iter::repeat_n(SupportedConeT::SecondOrderConeT(3), npoints));

@@ -45,7 +45,7 @@
 //! | [`layout`](mod@layout) | the pile: items → 3D poses, per [`Mode`] |
 //! | [`item`] | `Item` and the validated `Pile` |
 //! | [`check`] | exact measures: penetration, below table, drop, contacts, tilt |
-//! | `equilibrium` (feature `equilibrium`) | static equilibrium of any layout, with friction (an LP) |
+//! | `equilibrium` (feature `equilibrium`) | static equilibrium of any layout, with friction (a cone program), some items optionally held |
 //! | [`scene`] | seeded scene families (deal, scatter, stack, fan, thick, mixed) |
 //! | [`error`] | the one error type, naming item and field |
 //! | [`tolerance`] | every tolerance and limit, with its unit |

@@ -167,6 +167,9 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+// Session 16: the vertical-force polish linearises every item's rows, not
+// only two cards'; piles with tiles, tokens or dice only (the thick piles
+// of 7 and 20 and the mixed piles of 7 and 20; was 0x9f99_005b_bc35_7fbd).
 // Session 15: side contacts (two boxes, one thick, across a steep axis
 // rising from the earlier to the later) get rows on that axis; piles with
 // tiles, tokens or dice only (was 0x707c_33e2_7d14_e62a).
@@ -182,7 +185,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0x9f99_005b_bc35_7fbd;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x9b56_0375_82d7_ad31;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the

@@ -3,7 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use messypile::check::{drop_onto, measure, overlap_interval, penetration, separation, Obb};
-use messypile::equilibrium::{equilibrium, EquilibriumParams};
+use messypile::equilibrium::{equilibrium, equilibrium_holding, EquilibriumParams};
 use messypile::{layout, poker_card_box, Box3, Config, Family, Item, Mode, Pose2, Pose3, Quat, Vec3};
 use proptest::prelude::*;
 
@@ -177,6 +177,37 @@ fn overhanging_staircase_does_not_balance() {
     assert!(!out.is_empty(), "the staircase stood");
     // Two steps alone (centre of mass of card 1 at 30 mm < 31.5 mm) stand.
     assert!(balanced(&items[..2], &poses[..2]).is_empty());
+}
+
+#[test]
+fn holding_the_top_step_of_the_staircase_lets_the_rest_stand() {
+    // The staircase above: only its top card is past card 0's edge, but the
+    // free check's least total imbalance need not put it all there.
+    let items: Vec<Item> = (0..3).map(|k| card(&format!("s{k}"))).collect();
+    let poses: Vec<Pose3> = (0..3).map(|k| at(0.03 * k as f64, (k as f64 + 0.5) * T, 0.0)).collect();
+    let free = equilibrium(&items, &poses, EquilibriumParams::default());
+    assert!(!free.not_in_equilibrium.is_empty(), "the staircase stood");
+    let held = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &[2]);
+    assert!(held.not_in_equilibrium.is_empty(), "{:?}", held.imbalance);
+    assert_eq!(held.imbalance[2], 0.0, "a held item is not tested");
+    // Holding the bottom card instead does not hold up the overhang.
+    let bottom = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &[0]);
+    assert!(!bottom.not_in_equilibrium.is_empty(), "{:?}", bottom.imbalance);
+    assert!(!bottom.not_in_equilibrium.contains(&0));
+}
+
+#[test]
+fn a_held_item_in_the_air_holds_up_what_rests_on_it_as_the_table_does() {
+    let items = [card("air"), card("on")];
+    let poses = [at(0.0, 0.1, 0.0), at(0.0, 0.1 + T, 0.0)];
+    assert_eq!(balanced(&items, &poses), vec![0, 1]);
+    let held = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &[0, 7]);
+    assert!(held.not_in_equilibrium.is_empty(), "{:?}", held.imbalance);
+    // Holding nothing is the free check.
+    assert_eq!(
+        equilibrium_holding(&items, &poses, EquilibriumParams::default(), &[]),
+        equilibrium(&items, &poses, EquilibriumParams::default())
+    );
 }
 
 #[test]
