@@ -508,6 +508,34 @@ fn thick_10_report_pile_3_rests_a_die_against_a_dies_side() {
 }
 
 #[test]
+fn mixed_52_report_pile_14_rests_a_tarot_card_on_a_token_in_balance() {
+    // `messypile report`'s mixed pile of 52 with k = 14: tarot card 50
+    // rests on token 47 (3 mm thick, so not thin) and on bridge card 48.
+    // The vertical-force polish used to linearise only the rows between two
+    // thin items, so the token's row kept its normal force, tilted 5°, and
+    // its horizontal part, held by the card's fixed 2D pose, left the card
+    // 0.15 % out of balance (imbalance 0.0015 > 1e-3), the one item out in
+    // the pile. Polishing every item's rows makes that force vertical too.
+    let items = Family::Mixed.generate(52, 15 * 0x9E37_79B9 + 52);
+    assert!(
+        items[47].id == "token47" && items[50].id == "tarot50",
+        "{:?}",
+        items.iter().map(|i| &i.id).collect::<Vec<_>>()
+    );
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let on_token = out.items[50].contacts.iter().filter(|c| c.below == Some(47) && c.force > 0.0).count();
+    assert!(on_token > 0, "card 50's contacts: {:?}", out.items[50].contacts);
+    let poses: Vec<Pose3> = out.poses().collect();
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    assert!(
+        e.not_in_equilibrium.is_empty(),
+        "out of equilibrium: {:?} (card 50: {})",
+        e.not_in_equilibrium,
+        e.imbalance[50]
+    );
+}
+
+#[test]
 fn thick_52_report_pile_18_polish_leaves_nothing_for_the_exact_pass() {
     // `messypile report`'s thick pile of 52 with k = 18: the polish accepts
     // every solved round, and before its candidates were restored (lifted
