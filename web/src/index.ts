@@ -111,7 +111,7 @@ export interface Contact {
   below: number | null;
   /** Where, world space. */
   point: Vec3Tuple;
-  /** Vertical force, in units of the item's weight. */
+  /** Vertical force, in units of g times the unit of the items' `mass` (1 holds up an item of mass 1). */
   force: number;
 }
 

@@ -293,6 +293,31 @@ fn usage_errors_are_one_line_exit_2() {
 }
 
 #[test]
+fn contact_forces_are_in_units_of_the_masses_not_of_each_items_weight() {
+    // Card b (mass 3) on card a (mass 2): the table holds up 5, a holds up
+    // b's 3. (The docs said "in units of the item's own weight" until
+    // session 16; then a's table forces would have summed to 2.5.)
+    let card = r#""size":[0.063,0.0003,0.088]"#;
+    let scene = format!(
+        r#"{{"items":[{{"id":"a","x":0,"z":0,"mass":2,{card}}},{{"id":"b","x":0.01,"z":0,"mass":3,{card}}}]}}"#
+    );
+    let out = run_stdin(&["layout", "--mode", "believable", "--contacts"], &scene);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let layout: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let sum = |k: usize, below: Option<&str>| -> f64 {
+        layout["items"][k]["contacts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|c| c["below"].as_str() == below)
+            .map(|c| c["force"].as_f64().unwrap())
+            .sum()
+    };
+    assert!((sum(0, None) - 5.0).abs() < 1e-9, "the table holds up {}", sum(0, None));
+    assert!((sum(1, Some("a")) - 3.0).abs() < 1e-9, "a holds up {}", sum(1, Some("a")));
+}
+
+#[test]
 fn believable_layout_carries_its_report_and_contact_forces() {
     let deal = bin().args(["deal", "--count", "20", "--seed", "4"]).output().unwrap();
     let text = String::from_utf8(deal.stdout).unwrap();
@@ -305,8 +330,8 @@ fn believable_layout_carries_its_report_and_contact_forces() {
     assert!(report["iterations"].as_u64().unwrap() >= 1);
     assert_eq!(report["unsettled"], 0);
     assert!(report["past_friction"].as_array().unwrap().is_empty());
-    // The forces are an equilibrium: what the table carries (each force is
-    // in units of its item's weight) is the whole pile's weight, and every
+    // The forces are an equilibrium: what the table carries (each force in
+    // units of g times the masses' unit) is the whole pile's mass, and every
     // contact names an earlier item or the table.
     let items = layout["items"].as_array().unwrap();
     let ids: Vec<&str> = items.iter().map(|it| it["id"].as_str().unwrap()).collect();
@@ -320,7 +345,7 @@ fn believable_layout_carries_its_report_and_contact_forces() {
             let f = c["force"].as_f64().unwrap();
             assert!(f > 0.0, "item {k}: force {f}");
             match c["below"].as_str() {
-                None => on_table += f * mass,
+                None => on_table += f,
                 Some(b) => assert!(ids[..k].contains(&b), "item {k} rests on {b}, not placed before it"),
             }
         }

@@ -67,8 +67,9 @@
 //! a vertical-force equilibrium is not the frictionless minimum, so the
 //! energy need not fall: polish rounds are accepted whenever their LP is
 //! solved, start from trust regions of at most [`POLISH_TRUST_REGION`],
-//! halve an item's region when its step runs into it (no merit can reject
-//! a two-cycle), and end when the step is below [`CONVERGED_STEP`]; if
+//! halve an item's region when its step runs into it and turns back
+//! against the item's previous polish step (no merit can reject a
+//! two-cycle), and end when the step is below [`CONVERGED_STEP`]; if
 //! that does not happen within [`POLISH_ROUNDS`], the frictionless optimum
 //! is returned. Measured with the exact-cone check (believable layouts):
 //! fans of 52, seeds 0–41, 61 → 0 of 2 184 items out of equilibrium; fans
@@ -100,6 +101,23 @@
 //! polishes whose items were balanced (fans of 200, the report's 34:
 //! items out of equilibrium 163 → 175, every one of the 12 reported past
 //! friction; deals of 200 11 → 12).
+//!
+//! Until session 16, too, a polish step that ran into its trust region
+//! halved it whichever way it went, so an item whose steps kept one
+//! direction crept to a halt against its bound, held by it (the report's
+//! mixed pile of 100, k = 32: a token's steps 3.1, 2.2, 0.8, 0.4 … mrad;
+//! the polish ended with three items held and was given up, leaving 13
+//! items out; now it ends with none held and is kept, and 12 are out:
+//! their polished forces are vertical, on faces tilted 7°, at points the
+//! check lists as contact points, and balance each of them to 1e-11, yet
+//! the check finds them out at μ = 5 as well, which is not understood
+//! yet). Halving only a step that turns back (its dot product with
+//! the item's last polish step < 0), measured with the reported items
+//! held (the report's seeds): deals of 200 10 → 4 (items held by a bound
+//! 13 → 4, SLP rounds 663 → 562), thick 52 129 → 120, mixed 100 35 → 33,
+//! mixed 200 199 → 201, fans of 100 and 200 0 → 0 (fans of 200: rounds
+//! 1 136 → 1 243, exchanges 78 360 → 75 781), thick 10 8 → 8, mixed 52
+//! 0 → 0.
 //!
 //! **The polish's tail.** Once its LPs make no exchange, the polish keeps
 //! one active set, and the poses it seeks are the root of those rows'
@@ -399,10 +417,12 @@ pub struct ContactForce {
     pub below: Option<usize>,
     /// Where, in world space.
     pub point: Vec3,
-    /// The vertical component of the contact's force, in units of weight
-    /// (the item's `mass` times g): the LP multiplier of the vertical gap at
-    /// `point`. Between two cards of a polished pile (module doc) the force
-    /// is vertical; otherwise it acts along the normal of the face below
+    /// The vertical component of the contact's force, in units of g times
+    /// the unit of [`Item::mass`] (a force of 1 holds up an item of mass 1,
+    /// whatever the item this contact belongs to; loads from above
+    /// included): the LP multiplier of the vertical gap at `point`. In a
+    /// polished pile (module doc) the force is vertical, except at a side
+    /// contact; otherwise it acts along the normal of the face below
     /// (at a side contact, module doc, along the two boxes' separating
     /// axis, `point` then the item's corner there) and its horizontal part
     /// is held by the item's fixed 2D pose.
@@ -1612,6 +1632,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     let mut polish_reverted = false;
     let features = model == RowModel::Features;
     let mut prev_polish_delta: Option<Vec<Theta>> = None;
+    let mut polish_prev: Vec<Theta> = Vec::new();
     for iter in 0..config.max_iterations.max(1) + POLISH_ROUNDS.max(CLOSING_ROUNDS) {
         if iter >= config.max_iterations.max(1) && !vertical {
             // At the bound: the closing rounds (`CLOSING_ROUNDS`), then stop.
@@ -1746,19 +1767,26 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         }
         if accept {
             prev_polish_delta = (same_set && factor.is_none()).then(|| round.delta.clone());
+            // Each item's last accepted polish step (none before the first).
+            let polish_last = core::mem::take(&mut polish_prev);
             for j in 0..n {
                 let d = round.delta[j];
                 // Grow a trust region its step ran into.
                 if vertical {
                     // The polish has no merit to tell a good step from a
                     // bad one (module doc): a step that runs into its trust
-                    // region halves it, so a two-cycle damps out.
-                    if round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
+                    // region and turns back halves it, so a two-cycle damps
+                    // out; one that runs on keeps it.
+                    let back = polish_last.get(j).is_none_or(|p| p[0] * d[0] + p[1] * d[1] < 0.0);
+                    if round.optimal && back && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
                         trust[j] *= 0.5;
                     }
                 } else if closing == 0 && round.optimal && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
                     trust[j] = (trust[j] * 2.0).min(MAX_TRUST_REGION);
                 }
+            }
+            if vertical {
+                polish_prev = round.delta.clone();
             }
             // A corrected step is taken, but the linearisation was poor
             // over these regions: they shrink as for a rejection (module

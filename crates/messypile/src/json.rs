@@ -448,7 +448,8 @@ pub fn write_layout(pile: &Pile, layout: &Layout) -> String {
 /// ids of [`Layout::past_friction`]). An item's `contacts` is a list of
 /// `{ "below": "7H", "point": [x, y, z], "force": 0.42 }`: the item below
 /// (`null`: the table), the world point, and the vertical force in units of
-/// the item's weight ([`crate::believable::ContactForce`]). Readers accept and ignore
+/// g times the unit of the items' `mass` ([`crate::believable::ContactForce`]).
+/// Readers accept and ignore
 /// both, so a written layout reads back as a scene or a layout.
 #[must_use]
 pub fn write_layout_with(pile: &Pile, layout: &Layout, contacts: bool) -> String {
