@@ -508,6 +508,21 @@ fn thick_10_report_pile_3_rests_a_die_against_a_dies_side() {
 }
 
 #[test]
+fn deal_200_report_pile_6_polish_lets_a_step_that_runs_on_keep_its_trust_region() {
+    // `messypile report`'s deal of 200 with k = 6. The polish halved an
+    // item's trust region whenever its step ran into it, so items whose
+    // steps kept one direction crept to a halt against their bounds: the
+    // layout took 51 rounds and ended with 3 items held by a bound
+    // (`unsettled`). Only a step that turns back halves it now: 16 rounds,
+    // none held.
+    let (report, not_past) = report_pile(Family::Deal, 200, 6);
+    assert_eq!(report.unsettled, 0, "{report:?}");
+    assert!(report.converged && report.optimal, "{report:?}");
+    assert!(report.iterations <= 24, "{report:?}");
+    assert!(not_past.is_empty(), "out of equilibrium, not past friction: {not_past:?}");
+}
+
+#[test]
 fn mixed_52_report_pile_14_rests_a_tarot_card_on_a_token_in_balance() {
     // `messypile report`'s mixed pile of 52 with k = 14: tarot card 50
     // rests on token 47 (3 mm thick, so not thin) and on bridge card 48.
