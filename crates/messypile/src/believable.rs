@@ -107,11 +107,14 @@
 //! direction crept to a halt against its bound, held by it (the report's
 //! mixed pile of 100, k = 32: a token's steps 3.1, 2.2, 0.8, 0.4 … mrad;
 //! the polish ended with three items held and was given up, leaving 13
-//! items out; now it ends with none held and is kept, and 12 are out:
-//! their polished forces are vertical, on faces tilted 7°, at points the
-//! check lists as contact points, and balance each of them to 1e-11, yet
-//! the check finds them out at μ = 5 as well, which is not understood
-//! yet). Halving only a step that turns back (its dot product with
+//! items out; now it ends with none held and is kept, and 12 are still
+//! out, at μ = 5 as well: their polished forces are vertical, on faces
+//! tilted 7°, at points the check lists as contact points, and balance
+//! each of them to 1e-11, but a side contact in their pile, token 76 under
+//! card 77 across an axis of y 0.085, carries 12.8 of card 77's load by
+//! pushing 151 sideways, a thrust the fixed 2D poses take and no friction
+//! could, and the free check spreads that imbalance over the 12; with
+//! token 76 held, 1 is out). Halving only a step that turns back (its dot product with
 //! the item's last polish step < 0), measured with the reported items
 //! held (the report's seeds): deals of 200 10 → 4 (items held by a bound
 //! 13 → 4, SLP rounds 663 → 562), thick 52 129 → 120, mixed 100 35 → 33,
