@@ -110,7 +110,7 @@
 //! items out; now it ends with none held and is kept, and 12 are still
 //! out, at μ = 5 as well: their polished forces are vertical, on faces
 //! tilted 7°, at points the check lists as contact points, and balance
-//! each of them to 1e-11, but a side contact in their pile, token 76 under
+//! each of them to 1e-11, but a side contact in their pile, token 76 beside
 //! card 77 across an axis of y 0.085, carries 12.8 of card 77's load by
 //! pushing 151 sideways, a thrust the fixed 2D poses take and no friction
 //! could, and the free check spreads that imbalance over the 12; with
