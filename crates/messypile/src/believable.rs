@@ -114,13 +114,13 @@
 //! card 77 across an axis of y 0.085, carries 12.8 of card 77's load by
 //! pushing 151 sideways, a thrust the fixed 2D poses take and no friction
 //! could, and the free check spreads that imbalance over the 12; with
-//! token 76 held, 1 is out). Halving only a step that turns back (its dot product with
-//! the item's last polish step < 0), measured with the reported items
-//! held (the report's seeds): deals of 200 10 → 4 (items held by a bound
-//! 13 → 4, SLP rounds 663 → 562), thick 52 129 → 120, mixed 100 35 → 33,
-//! mixed 200 199 → 201, fans of 100 and 200 0 → 0 (fans of 200: rounds
-//! 1 136 → 1 243, exchanges 78 360 → 75 781), thick 10 8 → 8, mixed 52
-//! 0 → 0.
+//! token 76 held, 1 is out). Halving only a step that turns back (its
+//! dot product with the item's last polish step < 0), measured with the
+//! reported items held (the report's seeds): deals of 200 10 → 4 (items
+//! held by a bound 13 → 4, SLP rounds 663 → 562), thick 52 129 → 120,
+//! mixed 100 35 → 33, mixed 200 199 → 201, fans of 100 and 200 0 → 0
+//! (fans of 200: rounds 1 136 → 1 243, exchanges 78 360 → 75 781), thick
+//! 10 8 → 8, mixed 52 0 → 0.
 //!
 //! **The polish's tail.** Once its LPs make no exchange, the polish keeps
 //! one active set, and the poses it seeks are the root of those rows'
