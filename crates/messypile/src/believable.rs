@@ -1635,6 +1635,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     let mut polish_reverted = false;
     let features = model == RowModel::Features;
     let mut prev_polish_delta: Option<Vec<Theta>> = None;
+    // Each item's last accepted polish step (none before the first).
     let mut polish_prev: Vec<Theta> = Vec::new();
     for iter in 0..config.max_iterations.max(1) + POLISH_ROUNDS.max(CLOSING_ROUNDS) {
         if iter >= config.max_iterations.max(1) && !vertical {
@@ -1770,8 +1771,6 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         }
         if accept {
             prev_polish_delta = (same_set && factor.is_none()).then(|| round.delta.clone());
-            // Each item's last accepted polish step (none before the first).
-            let polish_last = core::mem::take(&mut polish_prev);
             for j in 0..n {
                 let d = round.delta[j];
                 // Grow a trust region its step ran into.
@@ -1780,7 +1779,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                     // bad one (module doc): a step that runs into its trust
                     // region and turns back halves it, so a two-cycle damps
                     // out; one that runs on keeps it.
-                    let back = polish_last.get(j).is_none_or(|p| p[0] * d[0] + p[1] * d[1] < 0.0);
+                    let back = polish_prev.get(j).is_none_or(|p| p[0] * d[0] + p[1] * d[1] < 0.0);
                     if round.optimal && back && (0..2).any(|k| d[k].abs() >= 0.99 * trust[j]) {
                         trust[j] *= 0.5;
                     }
@@ -1789,7 +1788,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                 }
             }
             if vertical {
-                polish_prev = round.delta.clone();
+                polish_prev.clone_from(&round.delta);
             }
             // A corrected step is taken, but the linearisation was poor
             // over these regions: they shrink as for a rejection (module
