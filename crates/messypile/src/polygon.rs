@@ -427,78 +427,58 @@ fn separated_by_an_edge(a: &ConvexPolygon, b: &ConvexPolygon) -> bool {
     a.edges().any(|e| b.corners().iter().all(|&p| e.outside_distance(p) >= 0.0))
 }
 
-/// A clip in progress: a fixed-capacity corner buffer of twice the polygon
-/// capacity, so an intermediate polygon can never overflow it.
+/// A clip in progress: two fixed-capacity corner buffers of twice the
+/// polygon capacity (so an intermediate polygon can never overflow one),
+/// the current polygon in one of them. A clip writes the other and flips
+/// to it: neither a scratch buffer to clear nor a copy back per clip.
+/// Measured (callgrind, `examples/probe FAMILY 52 1 0`, mode believable,
+/// the same bits): deal 117.5 → 115.9 M instructions, fan 337.0 → 333.5 M,
+/// thick 805.0 → 795.8 M, mixed 228.6 → 226.2 M.
 struct Clip {
-    pts: [Vec2; 2 * MAX_CORNERS],
+    bufs: [[Vec2; 2 * MAX_CORNERS]; 2],
+    cur: usize,
     len: usize,
 }
 
 impl Clip {
     fn new() -> Self {
-        Self { pts: [Vec2::ZERO; 2 * MAX_CORNERS], len: 0 }
+        Self { bufs: [[Vec2::ZERO; 2 * MAX_CORNERS]; 2], cur: 0, len: 0 }
     }
 
     fn from_polygon(p: &ConvexPolygon) -> Self {
-        let mut pts = [Vec2::ZERO; 2 * MAX_CORNERS];
-        pts[..p.len()].copy_from_slice(p.corners());
-        Self { pts, len: p.len() }
+        let mut c = Self::new();
+        c.bufs[0][..p.len()].copy_from_slice(p.corners());
+        c.len = p.len();
+        c
+    }
+
+    /// The current polygon's corners.
+    fn pts(&self) -> &[Vec2] {
+        &self.bufs[self.cur][..self.len]
     }
 
     /// Keeps the part of the polygon inside `e` (distance ≤ 0). A corner on
     /// the line is kept and never duplicated by an intersection point.
     fn clip(&mut self, e: HalfPlane) {
-        let mut out = [Vec2::ZERO; 2 * MAX_CORNERS];
-        if let Some(m) = self.clip_corners(e, &mut out) {
-            // Only the corners in use (the buffer is 32 wide; copying all
-            // of it was a tenth of a believable layout's time).
-            self.pts[..m].copy_from_slice(&out[..m]);
+        let [a, b] = &mut self.bufs;
+        let (from, to) = if self.cur == 0 { (&*a, b) } else { (&*b, a) };
+        if let Some(m) = clip_corners(&from[..self.len], e, to) {
+            self.cur ^= 1;
             self.len = m;
         }
     }
 
     /// The part of the polygon inside `e`, into `out` (what `clip` leaves,
-    /// without copying the polygon first).
+    /// without changing the polygon).
     fn clip_into(&self, e: HalfPlane, out: &mut Self) {
-        match self.clip_corners(e, &mut out.pts) {
+        out.cur = 0;
+        match clip_corners(self.pts(), e, &mut out.bufs[0]) {
             Some(m) => out.len = m,
             None => {
-                out.pts[..self.len].copy_from_slice(&self.pts[..self.len]);
+                out.bufs[0][..self.len].copy_from_slice(self.pts());
                 out.len = self.len;
             }
         }
-    }
-
-    /// The corners of the part inside `e`, into `out`, and how many; `None`
-    /// when every corner is inside (nothing to do: the seed's "clipping by
-    /// the previous edges may leave no corners outside").
-    fn clip_corners(&self, e: HalfPlane, out: &mut [Vec2; 2 * MAX_CORNERS]) -> Option<usize> {
-        let n = self.len;
-        let mut d = [0.0; 2 * MAX_CORNERS];
-        let mut any_out = false;
-        for (di, &p) in d.iter_mut().zip(&self.pts[..n]) {
-            *di = e.outside_distance(p);
-            any_out |= *di > 0.0;
-        }
-        if !any_out {
-            return None;
-        }
-        let mut m = 0;
-        for i in 0..n {
-            let j = (i + 1) % n;
-            let (p, q, dp, dq) = (self.pts[i], self.pts[j], d[i], d[j]);
-            if dp <= 0.0 && m < out.len() {
-                out[m] = p;
-                m += 1;
-            }
-            if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) && m < out.len() {
-                // The seed's `intersection(between:and:distance1:distance2:)`.
-                let t = dp / (dp - dq);
-                out[m] = p.lerp(q, t);
-                m += 1;
-            }
-        }
-        Some(m)
     }
 
     /// The polygon (`None` when degenerate), dropping the corners that
@@ -509,17 +489,18 @@ impl Clip {
         // along an edge. Drop every corner that is not a strict left turn:
         // a dropped corner lies on (or within rounding of) the segment
         // between its neighbours, so no support point is lost.
+        let pts = &mut self.bufs[self.cur];
         let mut m = self.len;
         let mut changed = true;
         while changed && m >= 3 {
             changed = false;
             let mut i = 0;
             while i < m && m >= 3 {
-                let a = self.pts[(i + m - 1) % m];
-                let b = self.pts[i];
-                let c = self.pts[(i + 1) % m];
+                let a = pts[(i + m - 1) % m];
+                let b = pts[i];
+                let c = pts[(i + 1) % m];
                 if orient2d(a, b, c) != Orientation::CounterClockwise {
-                    self.pts.copy_within(i + 1..m, i);
+                    pts.copy_within(i + 1..m, i);
                     m -= 1;
                     changed = true;
                 } else {
@@ -530,8 +511,40 @@ impl Clip {
         if !(3..=MAX_CORNERS).contains(&m) {
             return None;
         }
-        ConvexPolygon::from_left_turns(&self.pts[..m]).ok()
+        ConvexPolygon::from_left_turns(&pts[..m]).ok()
     }
+}
+
+/// The corners of the part of the polygon `pts` inside `e`, into `out`,
+/// and how many; `None` when every corner is inside (nothing to do: the
+/// seed's "clipping by the previous edges may leave no corners outside").
+fn clip_corners(pts: &[Vec2], e: HalfPlane, out: &mut [Vec2; 2 * MAX_CORNERS]) -> Option<usize> {
+    let n = pts.len();
+    let mut d = [0.0; 2 * MAX_CORNERS];
+    let mut any_out = false;
+    for (di, &p) in d.iter_mut().zip(pts) {
+        *di = e.outside_distance(p);
+        any_out |= *di > 0.0;
+    }
+    if !any_out {
+        return None;
+    }
+    let mut m = 0;
+    for i in 0..n {
+        let j = (i + 1) % n;
+        let (p, q, dp, dq) = (pts[i], pts[j], d[i], d[j]);
+        if dp <= 0.0 && m < out.len() {
+            out[m] = p;
+            m += 1;
+        }
+        if ((dp < 0.0 && dq > 0.0) || (dp > 0.0 && dq < 0.0)) && m < out.len() {
+            // The seed's `intersection(between:and:distance1:distance2:)`.
+            let t = dp / (dp - dq);
+            out[m] = p.lerp(q, t);
+            m += 1;
+        }
+    }
+    Some(m)
 }
 
 #[cfg(test)]
