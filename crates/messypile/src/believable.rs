@@ -2158,13 +2158,31 @@ fn new_overlap_penalty(
     involved: &mut Vec<usize>,
 ) -> f64 {
     involved.clear();
-    let mut known: Vec<(usize, usize)> = old.iter().filter_map(|r| r.down.map(|d| (r.up, d))).collect();
-    known.sort_unstable();
-    known.dedup();
+    // `build_rows` writes each item's rows together, in placement order, so
+    // the old pairs of an item are one slice, and its few lower items a
+    // short list made once per item: no sorted list of every old pair,
+    // rebuilt for each candidate (callgrind, a card dropped on a laid-out
+    // 200-card deal with `layout_from`: 1 377 → 1 347 M instructions, the
+    // same bits).
+    let start = row_starts(items.len(), old);
+    let mut downs: Vec<usize> = Vec::new();
+    let mut downs_of = usize::MAX;
     let mut worst = vec![0.0f64; items.len()];
     for (r, k) in cand.iter().zip(cand_kinds) {
         if let RowKind::Pair { below, .. } = k {
-            if r.rhs > 0.0 && known.binary_search(&(r.up, *below)).is_err() {
+            if !(r.rhs > 0.0) {
+                continue;
+            }
+            if downs_of != r.up {
+                downs_of = r.up;
+                downs.clear();
+                for d in old[start[r.up]..start[r.up + 1]].iter().filter_map(|o| o.down) {
+                    if !downs.contains(&d) {
+                        downs.push(d);
+                    }
+                }
+            }
+            if !downs.contains(below) {
                 worst[r.up] = worst[r.up].max(r.rhs);
                 involved.push(r.up);
                 involved.push(*below);
