@@ -1067,7 +1067,7 @@ fn build_rows(
         uncovered_bounds.clear();
         uncovered_bounds.push(polygon_bounds(sj.corners()));
         grid.earlier(&bounds, j, |i| {
-            let Some(si) = fs[i].shadow else { return true };
+            let Some(si) = &fs[i].shadow else { return true };
             let near = |b: &Bounds2| !apart(b, &bounds[i]);
             // Visible through some uncovered piece? Then i can hold j up:
             // rows at the corners of the face cells over their whole
@@ -1075,8 +1075,7 @@ fn build_rows(
             // near-duplicate rows, which make the LP degenerate).
             // Any overlap with what is left counts, however small: a small
             // item can rest on a sliver of a larger one.
-            let touched =
-                uncovered.iter().zip(&uncovered_bounds).any(|(p, b)| near(b) && p.intersection(&si).is_some());
+            let touched = uncovered.iter().zip(&uncovered_bounds).any(|(p, b)| near(b) && p.intersection(si).is_some());
             // Row "j's face gj on or above i's face fi at v".
             let push_pair_row = |fi: &Face, gj: &Face, v: Vec2, rows: &mut Vec<PileRow>, kinds: &mut Vec<RowKind>| {
                 // In the polish, vertical forces (module doc): both ends
@@ -1162,9 +1161,9 @@ fn build_rows(
             next_bounds.clear();
             let min_area = MIN_PIECE_FRACTION * sj.area();
             for (piece, b) in uncovered.iter().zip(&uncovered_bounds) {
-                if near(b) && piece.overlaps(&si) {
+                if near(b) && piece.overlaps(si) {
                     let from = next.len();
-                    piece.difference_into(&si, &mut next);
+                    piece.difference_into(si, &mut next);
                     let mut kept = from;
                     for q in from..next.len() {
                         if next[q].area() >= min_area {
