@@ -70,8 +70,10 @@
 //! halve an item's region when its step runs into it and turns back
 //! against the item's previous polish step (no merit can reject a
 //! two-cycle), and end when the step is below [`CONVERGED_STEP`]; if
-//! that does not happen within [`POLISH_ROUNDS`], the frictionless optimum
-//! is returned. Measured with the exact-cone check (believable layouts):
+//! that does not happen by the layout's round bound (the sum of
+//! [`Config::max_iterations`](crate::Config) and [`POLISH_ROUNDS`], so the
+//! polish has [`POLISH_ROUNDS`] rounds and those the frictionless SLP left
+//! unused), the frictionless optimum is returned. Measured with the exact-cone check (believable layouts):
 //! fans of 52, seeds 0–41, 61 → 0 of 2 184 items out of equilibrium; fans
 //! of 100, seeds 0–9, 19 → 0 of 1 000; fans of 200, six of the report's
 //! seeds, 591 → 102 of 1 200 (26 of them reported past friction); deals of
@@ -1990,8 +1992,11 @@ pub const CLOSING_ROUNDS: u32 = 2;
 /// Trust region of the closing rounds ([`CLOSING_ROUNDS`]), rad.
 pub const CLOSING_TRUST_REGION: f64 = 1e-4;
 
-/// Rounds the vertical-force polish may take after the frictionless SLP
-/// has converged (beyond [`Config::max_iterations`](crate::Config)). Its
+/// Rounds the vertical-force polish may take beyond
+/// [`Config::max_iterations`](crate::Config): the layout's rounds in all are
+/// at most their sum, so a polish that starts early has the frictionless
+/// SLP's unused rounds too (the report's deal of 200, k = 0: 3 rounds, then
+/// 37 of polish, which ended in a two-cycle and was given up). Its
 /// steps shrink linearly, not quadratically (the rows' points move with the
 /// poses, which neither linearisation follows): a 200-card fan's fell by
 /// ×0.6 a round, so 8 rounds left 5 of 6 such fans unpolished.

@@ -76,7 +76,7 @@ pub struct Config {
     /// Bound on the rounds of sequential linear programming of mode
     /// `believable` (default [`DEFAULT_MAX_ITERATIONS`]); the layout says
     /// whether it converged within it. The vertical-force polish after
-    /// convergence takes at most
+    /// convergence may take the rounds left of it and
     /// [`POLISH_ROUNDS`](crate::believable::POLISH_ROUNDS) more; a layout
     /// that reaches the bound unconverged takes
     /// [`CLOSING_ROUNDS`](crate::believable::CLOSING_ROUNDS) more, with
