@@ -73,9 +73,10 @@
 //! that does not happen by the layout's round bound (the sum of
 //! [`Config::max_iterations`](crate::Config) and [`POLISH_ROUNDS`], so the
 //! polish has [`POLISH_ROUNDS`] rounds and those the frictionless SLP left
-//! unused), the frictionless optimum is returned. Measured with the exact-cone check (believable layouts):
-//! fans of 52, seeds 0–41, 61 → 0 of 2 184 items out of equilibrium; fans
-//! of 100, seeds 0–9, 19 → 0 of 1 000; fans of 200, six of the report's
+//! unused), the frictionless optimum is returned. Measured with the
+//! exact-cone check (believable layouts): fans of 52, seeds 0–41, 61 → 0
+//! of 2 184 items out of equilibrium; fans of 100, seeds 0–9, 19 → 0 of
+//! 1 000; fans of 200, six of the report's
 //! seeds, 591 → 102 of 1 200 (26 of them reported past friction); deals of
 //! 100 (seeds 0–9) 4 → 4, of 200 (seeds 0–5) 6 → 4; mixed piles of 52
 //! (seeds 0–41) 25 → 25, of 100 (seeds 0–9) 14 → 11. Doubling the
