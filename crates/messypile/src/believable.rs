@@ -69,7 +69,8 @@
 //! solved, start from trust regions of at most [`POLISH_TRUST_REGION`],
 //! halve an item's region when its step runs into it and turns back
 //! against the item's previous polish step (no merit can reject a
-//! two-cycle), and end when the step is below [`CONVERGED_STEP`]; if
+//! two-cycle), and end when the step moves no point by more than
+//! [`POLISH_CONVERGED_MOTION_M`] (the base length); if
 //! that does not happen by the layout's round bound (the sum of
 //! [`Config::max_iterations`](crate::Config) and [`POLISH_ROUNDS`], so the
 //! polish has [`POLISH_ROUNDS`] rounds and those the frictionless SLP left
@@ -398,6 +399,33 @@ pub const FACE_MIN_NORMAL_Y: f64 = 0.2;
 /// and no height by more than this many metres in a round: 0.1 µm, a tenth
 /// of the base length (the exact final pass removes what is left).
 pub const CONVERGED_STEP: f64 = 1e-7;
+
+/// The vertical-force polish stops when its step moves no point of any
+/// item by more than this (metres; bounded above by the step's height
+/// change plus the item's reach times its slope changes): the base length,
+/// [`crate::tolerance::LINEAR_SLOP_M`], what "touching" means. Its steps
+/// shrink only linearly (module doc, The polish's tail), and the last ones
+/// before [`CONVERGED_STEP`] moved nothing anyone can see. Measured against
+/// [`CONVERGED_STEP`] on the report's seeds (scratch harness, the
+/// exact-cone check): items out of equilibrium, all of them and with the
+/// reported ones held, unchanged on fans of 200 (2 and 0 of 6 800), deals
+/// of 200 (4 and 4), mixed piles of 100 (33 held) and thick piles of 52
+/// (120 held); fans of 200 1 243 → 1 068 SLP rounds, exchanges 75 781 →
+/// 78 561, summed layout time 48.4 → 45.3 s (the two runs side by side);
+/// deals of 200 562 → 541 rounds.
+pub const POLISH_CONVERGED_MOTION_M: f64 = crate::tolerance::LINEAR_SLOP_M;
+
+/// The most a step `delta` moves any point of any item, metres, bounded
+/// above: a bottom-plane step `(δa, δb, δe)` moves a point at horizontal
+/// offset `(dx, dz)` from the item's 2D position by `δe + δa dx + δb dz`
+/// vertically, and no box point is further from the item's origin than
+/// its box's half-diagonal plus its centre's distance.
+fn step_motion(items: &[Item], delta: &[Theta]) -> f64 {
+    items.iter().zip(delta).fold(0.0f64, |m, (it, d)| {
+        let reach = 0.5 * it.bbox.size().length() + it.bbox.center().length();
+        m.max(d[2].abs() + reach * (d[0].abs() + d[1].abs()))
+    })
+}
 
 /// Largest trust region on each slope (dimensionless, ≈ rad).
 pub const MAX_TRUST_REGION: f64 = 0.6;
@@ -1703,9 +1731,15 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         // (pairs without rows here, which the LP could not see): a later item
         // that ends up under an earlier one does not intersect it, so exact
         // penetration alone let such steps through (module doc).
-        // (Not for a last step, below [`CONVERGED_STEP`]: nothing can newly
-        // overlap within it, and no round follows.)
-        let last = iter > 0 && round.optimal && biggest < CONVERGED_STEP;
+        // (Not for a last step, below [`CONVERGED_STEP`], or in the polish
+        // below [`POLISH_CONVERGED_MOTION_M`]: nothing can newly overlap by
+        // more than touching within it, and no round follows.)
+        let small = if vertical {
+            step_motion(items, &round.delta) < POLISH_CONVERGED_MOTION_M
+        } else {
+            biggest < CONVERGED_STEP
+        };
+        let last = iter > 0 && round.optimal && small;
         // Restoration (module doc): the candidate is judged, and taken,
         // as the nearest pile above it that intersects nothing, so its
         // merit is its energy.
@@ -1808,7 +1842,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             best = (cand_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
             // The report describes the state returned: was its LP solved?
             report.optimal = round.optimal;
-            let done = iter > 0 && round.optimal && biggest < CONVERGED_STEP;
+            let done = iter > 0 && round.optimal && small;
             // Solved rounds that no longer lower the merit measurably: the
             // steps only zig-zag about a local optimum (a 100-card deal ran
             // its 24 rounds changing the merit by < 1e-5 each).

@@ -167,6 +167,10 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+// Session 17: the polish ends when its step moves no point by more than
+// the base length (`POLISH_CONVERGED_MOTION_M`), not when every slope and
+// height step is below 1e-7; polished piles only (was
+// 0x9b56_0375_82d7_ad31).
 // Session 16: the vertical-force polish linearises every item's rows, not
 // only two cards'; piles with tiles, tokens or dice only (the thick piles
 // of 7 and 20 and the mixed piles of 7 and 20; was 0x9f99_005b_bc35_7fbd).
@@ -185,7 +189,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0x9b56_0375_82d7_ad31;
+const BELIEVABLE_CORPUS_HASH: u64 = 0xe11a_da37_d030_722e;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -519,6 +523,21 @@ fn deal_200_report_pile_6_polish_lets_a_step_that_runs_on_keep_its_trust_region(
     assert_eq!(report.unsettled, 0, "{report:?}");
     assert!(report.converged && report.optimal, "{report:?}");
     assert!(report.iterations <= 24, "{report:?}");
+    assert!(not_past.is_empty(), "out of equilibrium, not past friction: {not_past:?}");
+}
+
+#[test]
+fn fan_200_report_pile_0_polish_stops_once_its_steps_move_nothing_past_the_base_length() {
+    // `messypile report`'s fan of 200 with k = 0. The polish's steps shrink
+    // by a ratio, not quadratically (module doc, The polish's tail), and it
+    // ran until every slope and height step was below 1e-7: 19 rounds, the
+    // last four with largest steps of 9.2, 4.6, 3.8 and 2.7 µrad, which move
+    // no card's corner by a micrometre. It stops at a step that moves no
+    // point by more than the base length now: 16 rounds, nothing else out
+    // of balance.
+    let (report, not_past) = report_pile(Family::Fan, 200, 0);
+    assert!(report.converged && report.optimal, "{report:?}");
+    assert!(report.iterations <= 16, "{report:?}");
     assert!(not_past.is_empty(), "out of equilibrium, not past friction: {not_past:?}");
 }
 
