@@ -406,13 +406,15 @@ pub const CONVERGED_STEP: f64 = 1e-7;
 /// [`crate::tolerance::LINEAR_SLOP_M`], what "touching" means. Its steps
 /// shrink only linearly (module doc, The polish's tail), and the last ones
 /// before [`CONVERGED_STEP`] moved nothing anyone can see. Measured against
-/// [`CONVERGED_STEP`] on the report's seeds (scratch harness, the
-/// exact-cone check): items out of equilibrium, all of them and with the
-/// reported ones held, unchanged on fans of 200 (2 and 0 of 6 800), deals
-/// of 200 (4 and 4), mixed piles of 100 (33 held) and thick piles of 52
-/// (120 held); fans of 200 1 243 → 1 068 SLP rounds, exchanges 75 781 →
-/// 78 561, summed layout time 48.4 → 45.3 s (the two runs side by side);
-/// deals of 200 562 → 541 rounds.
+/// [`CONVERGED_STEP`] (`messypile report`, 42 piles × counts 2–100 and 34 at
+/// 200): items out of equilibrium not reported past friction, and with the
+/// reported ones held, unchanged on every row (fans of 200 2 and 0, deals of
+/// 200 4 and 4, mixed 100 49 and 33, thick 52 209 and 120, …); all items
+/// out, fans of 200 171 → 160, the rest unchanged; tilt percentiles
+/// unchanged but fans of 200 p50 14.58° → 14.65°; on the rows whose
+/// largest drop read 1e-9 µm, up to 0.034 µm (fans of 200). Fans of 200 (the report's seeds, `examples/probe`, the two
+/// engines side by side): 1 243 → 1 068 SLP rounds, exchanges 75 781 →
+/// 78 561, summed layout time 53.6 → 50.6 s; deals of 200 562 → 541 rounds.
 pub const POLISH_CONVERGED_MOTION_M: f64 = crate::tolerance::LINEAR_SLOP_M;
 
 /// The most a step `delta` moves any point of any item, metres, bounded
