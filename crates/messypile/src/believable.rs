@@ -70,8 +70,8 @@
 //! halve an item's region when its step runs into it and turns back
 //! against the item's previous polish step (no merit can reject a
 //! two-cycle), and end when the step moves no point by more than
-//! [`POLISH_CONVERGED_MOTION_M`] (the base length); if
-//! that does not happen by the layout's round bound (the sum of
+//! [`POLISH_CONVERGED_MOTION_M`] (the base length); if that does not
+//! happen by the layout's round bound (the sum of
 //! [`Config::max_iterations`](crate::Config) and [`POLISH_ROUNDS`], so the
 //! polish has [`POLISH_ROUNDS`] rounds and those the frictionless SLP left
 //! unused), the frictionless optimum is returned. Measured with the
@@ -412,16 +412,18 @@ pub const CONVERGED_STEP: f64 = 1e-7;
 /// 200 4 and 4, mixed 100 49 and 33, thick 52 209 and 120, …); all items
 /// out, fans of 200 171 → 160, the rest unchanged; tilt percentiles
 /// unchanged but fans of 200 p50 14.58° → 14.65°; on the rows whose
-/// largest drop read 1e-9 µm, up to 0.034 µm (fans of 200). Fans of 200 (the report's seeds, `examples/probe`, the two
-/// engines side by side): 1 243 → 1 068 SLP rounds, exchanges 75 781 →
-/// 78 561, summed layout time 53.6 → 50.6 s; deals of 200 562 → 541 rounds.
+/// largest drop read 1e-9 µm, up to 0.034 µm (fans of 200). Fans of 200
+/// (the report's seeds, `examples/probe`, the two engines side by side):
+/// 1 243 → 1 068 SLP rounds, exchanges 75 781 → 78 561, summed layout
+/// time 53.6 → 50.6 s; deals of 200 562 → 541 rounds.
 pub const POLISH_CONVERGED_MOTION_M: f64 = crate::tolerance::LINEAR_SLOP_M;
 
 /// The most a step `delta` moves any point of any item, metres, bounded
-/// above: a bottom-plane step `(δa, δb, δe)` moves a point at horizontal
-/// offset `(dx, dz)` from the item's 2D position by `δe + δa dx + δb dz`
-/// vertically, and no box point is further from the item's origin than
-/// its box's half-diagonal plus its centre's distance.
+/// above to first order: a bottom-plane step `(δa, δb, δe)` lifts the item
+/// by `δe` and turns it by at most `|δa| + |δb|` radians (the slopes are
+/// tangents), so a point at distance `r` from the item's origin moves by
+/// at most `|δe| + r (|δa| + |δb|)`; no box point is further than the
+/// box's half-diagonal plus its centre's distance.
 fn step_motion(items: &[Item], delta: &[Theta]) -> f64 {
     items.iter().zip(delta).fold(0.0f64, |m, (it, d)| {
         let reach = 0.5 * it.bbox.size().length() + it.bbox.center().length();
