@@ -1923,10 +1923,8 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     // ends with more items held by a trust bound than the frictionless
     // optimum (module doc, The vertical-force polish): the frictionless
     // optimum stands.
-    let held_in =
-        |forces: &[(usize, f64)], rows: &[PileRow], kinds: &[RowKind]| held_items(items, rows, kinds, forces).count();
-    let worse = !items.iter().all(is_thin)
-        && plane_best.as_ref().is_some_and(|p| held_in(&best.2, &best.3, &best.4) > held_in(&p.2, &p.3, &p.4));
+    let held_in = |(_, _, forces, rows, kinds): &Snapshot| held_items(items, rows, kinds, forces).count();
+    let worse = !items.iter().all(is_thin) && plane_best.as_ref().is_some_and(|p| held_in(&best) > held_in(p));
     if vertical && (!report.converged || worse) {
         if let Some(b) = plane_best.take() {
             best = b;
