@@ -1751,6 +1751,21 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         let unrestored = cand.clone();
         restore(items, &mut cand, config.spatial_index);
         let cand_base = energy(items, &cand);
+        // Will the polish start from this candidate, if it is accepted
+        // (below: the same test)? Then the rows built here to judge it are
+        // the polish's own (its first round patches only their bounds,
+        // `NextRows::Candidate`), not the plane phase's, which it would
+        // build again: what the merit reads of them, which pairs have rows
+        // and their gaps at the candidate, is the same in both
+        // linearisations (a 52-card deal: 4 → 3 row builds, the same bits).
+        let polish_next = !vertical
+            && closing == 0
+            && iter > 0
+            && round.optimal
+            && biggest < POLISH_START_STEP
+            && any_tilted(&cand)
+            && held_items(items, &rows, &kinds, &forces).next().is_none();
+        let mut cand_rows_vertical = vertical || polish_next;
         let mut cand_merit = if last {
             cand_base
         } else {
@@ -1759,7 +1774,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                     items,
                     &cand,
                     &trust,
-                    vertical,
+                    cand_rows_vertical,
                     features,
                     &rows,
                     &mut cand_rows,
@@ -1780,6 +1795,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         // Second-order correction (module doc): a step rejected for the
         // energy its restoration added is corrected from where it went.
         if !accept && !vertical && !last && involved.is_empty() {
+            cand_rows_vertical = false;
             build_rows(items, &unrestored, &trust, vertical, features, &mut cand_rows, &mut cand_kinds);
             let fix =
                 solve_warm(items, &unrestored, &cand_rows, &cand_kinds, (&prev_active, &prev_up), config, &mut cold);
@@ -1855,7 +1871,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             // item is tilted (flat, the two linearisations agree to
             // within slope × size: an aligned 52-card stack took 40 % longer
             // for a polish round that changed nothing).
-            let tilted = || th.iter().any(|t| t[0].abs().max(t[1].abs()) > POLISH_MIN_SLOPE);
+            let tilted = || any_tilted(&th);
             // Nor a pile some item of which a bound holds up: such polishes
             // ran all their rounds to be reverted (skipping them left every
             // equilibrium count measured the same: thick 52 seeds 0–11,
@@ -1871,8 +1887,9 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                 }
                 plane_best = Some(best.clone());
                 stalled = 0;
-                // The polish's rows have other gradients.
-                next = NextRows::Build;
+                // The polish's rows have other gradients: built for the
+                // candidate already, or now.
+                next = if cand_rows_vertical && !last { NextRows::Candidate } else { NextRows::Build };
                 continue;
             }
             // A stall, or a step below the tolerance, while items still
@@ -2102,6 +2119,12 @@ fn polish_extrapolation(prev: &[Theta], delta: &[Theta]) -> Option<f64> {
 /// The merit of a state: potential energy (Σ mass × height of the centre of
 /// mass) plus [`PENETRATION_PENALTY`] × Σ mass × exact penetration (into
 /// other items or the table).
+/// Whether some item leans by more than [`POLISH_MIN_SLOPE`] (a pile that
+/// none does is not polished).
+fn any_tilted(th: &[Theta]) -> bool {
+    th.iter().any(|t| t[0].abs().max(t[1].abs()) > POLISH_MIN_SLOPE)
+}
+
 fn merit(items: &[Item], th: &[Theta]) -> f64 {
     let poses: Vec<Pose3> = items.iter().zip(th).map(|(it, &t)| pose_of(it, t)).collect();
     let m = crate::check::penetrations(items, &poses);
