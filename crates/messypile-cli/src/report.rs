@@ -7,6 +7,12 @@ use messypile::{layout_pile, Config, Family, Item, Mode, Pile, Pose3};
 use std::fmt::Write as _;
 use std::time::Instant;
 
+/// The friction coefficient the report takes as unlimited (dimensionless):
+/// an item still out of equilibrium at μ = 1 000 (a friction angle of
+/// 89.94°) rests in a pose no friction could hold, so it is the layout's
+/// own failure, not the friction limit of its fixed 2D poses.
+pub const UNLIMITED_FRICTION: f64 = 1000.0;
+
 /// All measures of one laid-out pile.
 pub struct PileMeasures {
     pub measures: Measures,
@@ -111,6 +117,9 @@ struct Row {
     /// equilibrium with the reported ones held where they are
     /// ([`equilibrium_holding`]).
     not_eq_given_held: usize,
+    /// Of `not_eq_given_held`, those still out with friction all but
+    /// unlimited ([`UNLIMITED_FRICTION`]): poses no friction holds.
+    not_eq_any_friction: usize,
     tilts: Vec<f64>,
     times: Vec<f64>,
 }
@@ -140,9 +149,9 @@ pub fn run_report(plan: &ReportPlan) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | of them not reported past friction | out with those reported held | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
+        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | of them not reported past friction | out with those reported held | of those, out at μ = 1 000 | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut total_piles = 0usize;
     for &family in &plan.families {
         for &count in &plan.counts {
@@ -166,13 +175,20 @@ pub fn run_report(plan: &ReportPlan) -> String {
                     row.not_eq += m.equilibrium.not_in_equilibrium.len();
                     row.not_eq_unreported +=
                         m.equilibrium.not_in_equilibrium.iter().filter(|i| !out.past_friction.contains(i)).count();
-                    row.not_eq_given_held += if out.past_friction.is_empty() {
-                        m.equilibrium.not_in_equilibrium.len()
+                    let held_out = if out.past_friction.is_empty() {
+                        m.equilibrium.not_in_equilibrium.clone()
                     } else {
                         equilibrium_holding(pile.items(), &poses, EquilibriumParams::default(), &out.past_friction)
                             .not_in_equilibrium
-                            .len()
                     };
+                    row.not_eq_given_held += held_out.len();
+                    if !held_out.is_empty() {
+                        let unlimited =
+                            EquilibriumParams { friction: UNLIMITED_FRICTION, ..EquilibriumParams::default() };
+                        let any = equilibrium_holding(pile.items(), &poses, unlimited, &out.past_friction);
+                        row.not_eq_any_friction +=
+                            any.not_in_equilibrium.iter().filter(|i| held_out.contains(i)).count();
+                    }
                     row.tilts.extend(m.measures.items.iter().map(|i| i.tilt.to_degrees()));
                 }
                 total_piles += row.piles;
@@ -180,7 +196,7 @@ pub fn run_report(plan: &ReportPlan) -> String {
                 row.times.sort_by(f64::total_cmp);
                 let _ = writeln!(
                     s,
-                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.0} |",
+                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.0} |",
                     row.piles,
                     fmt_um(row.max_pen),
                     fmt_um(row.max_below),
@@ -191,6 +207,7 @@ pub fn run_report(plan: &ReportPlan) -> String {
                     row.items,
                     row.not_eq_unreported,
                     row.not_eq_given_held,
+                    row.not_eq_any_friction,
                     percentile(&row.tilts, 0.5),
                     percentile(&row.tilts, 0.95),
                     row.tilts.last().copied().unwrap_or(0.0),
