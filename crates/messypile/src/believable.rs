@@ -1662,6 +1662,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     let mut best: Snapshot = (f64::INFINITY, Vec::new(), Vec::new(), Vec::new(), Vec::new());
     report.reused = reused;
     let total_mass: f64 = items.iter().map(|it| it.mass).sum();
+    let all_thin = items.iter().all(is_thin);
     let mut stalled = 0u32;
     let mut closing = 0u32;
     let mut vertical = false;
@@ -1856,6 +1857,11 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                 }
             }
             let gain = current_merit.map_or(f64::INFINITY, |m| m - cand_merit);
+            // A flat optimum, in a pile of cards (`STALLED_PREDICTED_GAIN_M`).
+            let flat = !vertical
+                && all_thin
+                && predicted_gain(items, &th, &round.delta) < STALLED_PREDICTED_GAIN_M * total_mass
+                && held_items(items, &rows, &kinds, &forces).next().is_none();
             th = cand;
             next = if last { NextRows::Build } else { NextRows::Candidate };
             current_merit = Some(cand_merit);
@@ -1866,7 +1872,8 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             // Solved rounds that no longer lower the merit measurably: the
             // steps only zig-zag about a local optimum (a 100-card deal ran
             // its 24 rounds changing the merit by < 1e-5 each).
-            stalled = if iter > 0 && round.optimal && gain < STALLED_GAIN_M * total_mass { stalled + 1 } else { 0 };
+            stalled =
+                if iter > 0 && round.optimal && (gain < STALLED_GAIN_M * total_mass || flat) { stalled + 1 } else { 0 };
             // The frictionless optimum: polish it (module doc), unless no
             // item is tilted (flat, the two linearisations agree to
             // within slope × size: an aligned 52-card stack took 40 % longer
@@ -1941,7 +1948,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     // optimum (module doc, The vertical-force polish): the frictionless
     // optimum stands.
     let held_in = |(_, _, forces, rows, kinds): &Snapshot| held_items(items, rows, kinds, forces).count();
-    let worse = !items.iter().all(is_thin) && plane_best.as_ref().is_some_and(|p| held_in(&best) > held_in(p));
+    let worse = !all_thin && plane_best.as_ref().is_some_and(|p| held_in(&best) > held_in(p));
     if vertical && (!report.converged || worse) {
         if let Some(b) = plane_best.take() {
             best = b;
@@ -2275,6 +2282,55 @@ pub const ACCEPT_SLACK_M: f64 = 1e-5;
 /// An accepted, solved round that lowers the merit by less than this many
 /// metres per unit of total mass (0.1 µm of mean height) has stalled.
 pub const STALLED_GAIN_M: f64 = 1e-7;
+
+/// In a pile of thin items only ([`THIN_ITEM_RATIO`]) that no trust bound
+/// holds up, an accepted, solved round of the plane phase whose LP
+/// predicted its step to lower the potential energy by less than this many
+/// metres per unit of total mass (the base length,
+/// [`crate::tolerance::LINEAR_SLOP_M`], of mean height) has stalled too,
+/// whatever its candidate gained. A card's centre of mass lies on its
+/// bottom plane to within half its thickness, so the LP's objective hardly
+/// sees a card's slopes, and where the pile is nearly at rest its optimum
+/// is flat along them: the SLP then wanders (the report's deal of 200,
+/// k = 27: in its last rounds each step moved the median card 0.1–0.5 mm
+/// for a predicted gain of 1–5e-5 of a merit of 5.29, total mass 200,
+/// which restoration turned into a loss as often as not). The report's
+/// deal of 200, k = 15, took 51 rounds (both row models, each ending with
+/// a card held by a trust bound; 2 cards out of equilibrium); now 9,
+/// nothing held, every card in equilibrium (test
+/// `deal_200_report_pile_15_stops_on_a_flat_optimum_before_a_trust_bound_holds_a_card`).
+/// k = 27 has a card held from early on, so the rule never applies there;
+/// k = 3 now ends with one held (0 → 1 card out). Measured (the report's
+/// seeds; items out of equilibrium, not reported past friction, with the
+/// reported ones held): deals of 200 (34 piles) 5, 4, 4 → 4, 3, 3 and SLP
+/// rounds 541 → 470; fans of 200 160, 2, 0 → 160,
+/// 2, 0 and rounds 1 068 → 1 001; fans of 100 0 → 0 (318 → 314 rounds);
+/// deals of 100, and deals and fans of 10 and 52 (42 piles each), the same
+/// bits; criterion's card dropped on deals of 200 (seeds 1–8) 56 → 49
+/// rounds. Without the held-bound condition: deals of 200 3, 2, 2 (454
+/// rounds), but a deal of 100 (k = 6) whose stall reopened a held card's
+/// region wandered to the round bound in both row models and kept the
+/// card held (deals of 100: 0 → 1); at 3 µm, deals of 200 2, 1, 1 (361
+/// rounds), fans 166, 1, 0 (980); at 10 µm, deals 3, 2, 2 (337). With
+/// thick items too (not only thin ones; no held-bound condition), mixed
+/// piles of 100 went 53, 49, 33 → 58, 54, 35 and thick piles of 52 460,
+/// 209, 120 → 469, 216, 129: their items still tip where the gain is
+/// small.
+pub const STALLED_PREDICTED_GAIN_M: f64 = crate::tolerance::LINEAR_SLOP_M;
+
+/// What the LP predicted a step `delta` from `th` to lower the pile's
+/// potential energy by (mass times height, to first order).
+fn predicted_gain(items: &[Item], th: &[Theta], delta: &[Theta]) -> f64 {
+    -items
+        .iter()
+        .zip(th)
+        .zip(delta)
+        .map(|((it, &t), d)| {
+            let (_, g) = com_linear(it, t);
+            it.mass * (g[0] * d[0] + g[1] * d[1] + g[2] * d[2])
+        })
+        .sum::<f64>()
+}
 
 /// After this many stalled rounds in a row the SLP stops as converged.
 pub const STALLED_ROUNDS: u32 = 2;

@@ -542,6 +542,22 @@ fn fan_200_report_pile_0_polish_stops_once_its_steps_move_nothing_past_the_base_
 }
 
 #[test]
+fn deal_200_report_pile_15_stops_on_a_flat_optimum_before_a_trust_bound_holds_a_card() {
+    // `messypile report`'s deal of 200 with k = 15. A card's centre of mass
+    // lies on its bottom plane, so near rest the LP's optimum is flat along
+    // the cards' slopes and the plane phase wandered: 51 rounds over both row
+    // models, each ending with a card held by its trust bound, and 2 cards
+    // out of equilibrium. A round whose LP predicts less than the base length
+    // of mean descent counts as stalled now
+    // (`believable::STALLED_PREDICTED_GAIN_M`): 9 rounds, nothing held.
+    let (report, not_past) = report_pile(Family::Deal, 200, 15);
+    assert!(report.converged && report.optimal, "{report:?}");
+    assert_eq!(report.unsettled, 0, "{report:?}");
+    assert!(report.iterations <= 12, "{report:?}");
+    assert!(not_past.is_empty(), "out of equilibrium, not past friction: {not_past:?}");
+}
+
+#[test]
 fn mixed_52_report_pile_14_rests_a_tarot_card_on_a_token_in_balance() {
     // `messypile report`'s mixed pile of 52 with k = 14: tarot card 50
     // rests on token 47 (3 mm thick, so not thin) and on bridge card 48.
