@@ -1153,13 +1153,19 @@ pub fn solve_pile_with(
         let mut consider = |id: usize, cand: &mut Vec<(usize, f64, f64)>, skipped: &mut Vec<usize>| {
             let (up, down, g) = flat[id];
             let u = 3 * up as usize;
+            let w = if down == NO_ITEM { usize::MAX } else { 3 * down as usize };
             let mut ad = dot3([g[0], g[1], g[2]], [d[u], d[u + 1], d[u + 2]]);
             if down != NO_ITEM {
-                let w = 3 * down as usize;
                 ad += dot3([g[3], g[4], g[5]], [d[w], d[w + 1], d[w + 2]]);
             }
             if ad < -STEP_EPS * dnorm * row_norm[id] {
-                let slack = (row_dot(&rows[id], &x) - rhs[id]).max(0.0);
+                // The row's activity at `x`, as `row_dot` computes it (the
+                // same operations in the same order), from the packed copy.
+                let mut act = dot3([g[0], g[1], g[2]], [x[u], x[u + 1], x[u + 2]]);
+                if down != NO_ITEM {
+                    act += dot3([g[3], g[4], g[5]], [x[w], x[w + 1], x[w + 2]]);
+                }
+                let slack = (act - rhs[id]).max(0.0);
                 t_max = t_max.min((slack + FEASIBILITY_TOL_M) / -ad);
                 cand.push((id, ad, slack));
             } else if ad < 0.0 {
