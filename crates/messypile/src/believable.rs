@@ -1705,6 +1705,10 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         report.pivots += round.pivots;
         report.rows = rows.len();
         forces = round.forces;
+        // Does a trust bound hold an item up at this round's optimum? (The
+        // polish and the stall tests below ask; rows and forces stay as
+        // they are until the next round.)
+        let any_held = held_items(items, &rows, &kinds, &forces).next().is_some();
         // Trust-region SLP with a merit function (Fletcher 1982, in
         // spirit): the candidate is accepted only if it lowers potential
         // energy plus a penalty on exact penetration and on overlaps new at
@@ -1765,7 +1769,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             && round.optimal
             && biggest < POLISH_START_STEP
             && any_tilted(&cand)
-            && held_items(items, &rows, &kinds, &forces).next().is_none();
+            && !any_held;
         let mut cand_rows_vertical = vertical || polish_next;
         let mut cand_merit = if last {
             cand_base
@@ -1860,8 +1864,8 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             // A flat optimum, in a pile of cards (`STALLED_PREDICTED_GAIN_M`).
             let flat = !vertical
                 && all_thin
-                && predicted_gain(items, &th, &round.delta) < STALLED_PREDICTED_GAIN_M * total_mass
-                && held_items(items, &rows, &kinds, &forces).next().is_none();
+                && !any_held
+                && predicted_gain(items, &th, &round.delta) < STALLED_PREDICTED_GAIN_M * total_mass;
             th = cand;
             next = if last { NextRows::Build } else { NextRows::Candidate };
             current_merit = Some(cand_merit);
@@ -1885,7 +1889,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             // mixed 52 seeds 0–41, fans, deals and mixed of 100 seeds 0–9,
             // fans of 200; worst rounds per layout thick 33 → 24, mixed
             // 52 35 → 27, deal 100 28 → 18).
-            let held = || held_items(items, &rows, &kinds, &forces).next().is_some();
+            let held = || any_held;
             let near = iter > 0 && round.optimal && biggest < POLISH_START_STEP;
             if closing == 0 && !vertical && (near || stalled >= STALLED_ROUNDS) && tilted() && !held() {
                 vertical = true;
@@ -2123,15 +2127,15 @@ fn polish_extrapolation(prev: &[Theta], delta: &[Theta]) -> Option<f64> {
     (cos.abs() >= POLISH_EXTRAPOLATION_MIN_COSINE && (lo..=hi).contains(&rho)).then(|| 1.0 / (1.0 - rho))
 }
 
-/// The merit of a state: potential energy (Σ mass × height of the centre of
-/// mass) plus [`PENETRATION_PENALTY`] × Σ mass × exact penetration (into
-/// other items or the table).
 /// Whether some item leans by more than [`POLISH_MIN_SLOPE`] (a pile that
 /// none does is not polished).
 fn any_tilted(th: &[Theta]) -> bool {
     th.iter().any(|t| t[0].abs().max(t[1].abs()) > POLISH_MIN_SLOPE)
 }
 
+/// The merit of a state: potential energy (Σ mass × height of the centre of
+/// mass) plus [`PENETRATION_PENALTY`] × Σ mass × exact penetration (into
+/// other items or the table).
 fn merit(items: &[Item], th: &[Theta]) -> f64 {
     let poses: Vec<Pose3> = items.iter().zip(th).map(|(it, &t)| pose_of(it, t)).collect();
     let m = crate::check::penetrations(items, &poses);

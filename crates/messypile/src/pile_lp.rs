@@ -1161,6 +1161,8 @@ pub fn solve_pile_with(
             if ad < -STEP_EPS * dnorm * row_norm[id] {
                 // The row's activity at `x`, as `row_dot` computes it (the
                 // same operations in the same order), from the packed copy.
+                // Written out like `ad` above: one closure over both vectors
+                // cost a 52-card deal 5 % more instructions (callgrind).
                 let mut act = dot3([g[0], g[1], g[2]], [x[u], x[u + 1], x[u + 2]]);
                 if down != NO_ITEM {
                     act += dot3([g[3], g[4], g[5]], [x[w], x[w + 1], x[w + 2]]);
