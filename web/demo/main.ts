@@ -237,6 +237,7 @@ function updateHud(): void {
     `max tilt ${c ? deg(c.maxTilt) : '0.00'}°   mean ${c ? deg(c.meanTilt) : '0.00'}°`,
     `penetration ${pen.toFixed(1)} µm   floating ${c ? c.floating : 0}` +
       (last && last.report.pastFriction > 0 ? `   past friction ${last.report.pastFriction}` : '') +
+      (last && last.report.unbalanced > 0 ? `   unbalanced ${last.report.unbalanced}` : '') +
       (last && last.report.unsettled > 0 ? `   unsettled ${last.report.unsettled}` : ''),
   ];
   hud.innerHTML = lines

@@ -3,13 +3,13 @@
 // ABI version, so a drift fails loudly).
 
 /** Version of the buffer ABI this package speaks. */
-export const ABI_VERSION = 2;
+export const ABI_VERSION = 3;
 
 /** f64s per input item: x, z, yaw, min.xyz, max.xyz, mass. */
 export const ITEM_STRIDE = 10;
 /** f64s per pose: position.xyz, rotation.xyzw. */
 export const POSE_STRIDE = 7;
-/** f64s per item detail: com.xz, support, pastFriction, p0.xyz, p1.xyz, p2.xyz. */
+/** f64s per item detail: com.xz, support, friction (1 past friction, 2 unbalanced), p0.xyz, p1.xyz, p2.xyz. */
 export const DETAIL_STRIDE = 13;
 /** f64s per contact: item, below (−1 table), point.xyz, force. */
 export const CONTACT_STRIDE = 6;
@@ -18,7 +18,7 @@ export const MEASURE_STRIDE = 4;
 /** f64s of the check summary. */
 export const SUMMARY_LEN = 8;
 /** f64s of the layout report. */
-export const REPORT_LEN = 12;
+export const REPORT_LEN = 13;
 /** f64s of the arrangement parameters. */
 export const PARAMS_LEN = 16;
 

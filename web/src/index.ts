@@ -99,8 +99,16 @@ export interface ItemDetail {
   support: 'table' | 'plane' | 'contacts';
   /** Mode seed: the support triangle's three corners. Otherwise empty. */
   supportPoints: Vec3Tuple[];
-  /** Tilted past the friction angle atan μ: a real table would let it slide. */
+  /**
+   * Mode believable: needs more friction than μ to stand (no contact forces
+   * inside the friction cones balance it): a real table would let it slide.
+   */
   pastFriction: boolean;
+  /**
+   * Mode believable: the layout failed to rest it (no contact forces its
+   * certificate found balance it, even with unlimited friction).
+   */
+  unbalanced: boolean;
 }
 
 /** A contact force holding an item up (mode believable). */
@@ -126,6 +134,8 @@ export interface LayoutReport {
   rows: number;
   maxSettle: number;
   pastFriction: number;
+  /** Mode believable: items the layout failed to rest ({@link ItemDetail.unbalanced}). */
+  unbalanced: number;
   /**
    * Mode believable: items its last LP held up by a trust-region bound
    * rather than by contacts — not yet at rest (0 on card piles).
@@ -471,6 +481,7 @@ export class Messypile {
         support: kind === 1 ? 'plane' : kind === 2 ? 'contacts' : 'table',
         supportPoints: points,
         pastFriction: d[o + 3] === 1,
+        unbalanced: d[o + 3] === 2,
       };
     }
     const nc = this.#x.mp_contacts_len();
@@ -500,6 +511,7 @@ export class Messypile {
       unsettled: r[9]!,
       reused: r[10]!,
       restarted: r[11] === 1,
+      unbalanced: r[12]!,
     };
     return { poses, items: details, contacts, report };
   }

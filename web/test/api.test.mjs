@@ -40,6 +40,21 @@ test('the module speaks the ABI this package was built for', () => {
   assert.equal(typeof mp.layoutPile, 'function');
 });
 
+test('a thick pile lists the items past friction and the unbalanced ones as the native layout does', () => {
+  // Thick family, 10 items, seed 10: one card past friction, one token unbalanced.
+  const sceneJson = native(['deal', '--family', 'thick', '--count', '10', '--seed', '10']);
+  const nat = JSON.parse(native(['layout'], sceneJson));
+  // With their masses (cards 1.8, tiles 12, ...): the loads decide who stands.
+  const items = JSON.parse(sceneJson).items;
+  const out = mp.layoutPile(items);
+  const ids = (flag) => out.items.flatMap((d, i) => (d[flag] ? [items[i].id] : []));
+  assert.deepEqual(ids('pastFriction'), nat.report.past_friction);
+  assert.deepEqual(ids('unbalanced'), nat.report.unbalanced);
+  assert.ok(nat.report.past_friction.length > 0 && nat.report.unbalanced.length > 0, JSON.stringify(nat.report));
+  assert.equal(out.report.pastFriction, nat.report.past_friction.length);
+  assert.equal(out.report.unbalanced, nat.report.unbalanced.length);
+});
+
 test('the wasm scene generator gives the native generator\'s bits', () => {
   const nat = JSON.parse(native(['deal', '--count', '52', '--seed', '7']));
   const ours = mp.scene('deal', 52, 7);
@@ -60,6 +75,11 @@ for (const mode of ['seed', 'believable']) {
     assert.equal(out.report.mode, mode);
     // A dealt card pile comes to rest on contacts alone.
     assert.equal(out.report.unsettled, 0);
+    // The friction lists agree with the native layout's, id for id.
+    const ids = (flag) => out.items.flatMap((d, i) => (d[flag] ? [items[i].id] : []));
+    assert.deepEqual(ids('pastFriction'), mode === 'seed' ? [] : nat.report.past_friction);
+    assert.deepEqual(ids('unbalanced'), mode === 'seed' ? [] : nat.report.unbalanced);
+    assert.equal(out.report.unbalanced, ids('unbalanced').length);
     nat.items.forEach((it, i) => {
       for (let k = 0; k < 3; k++) sameBits(out.poses[i].position[k], it.position[k], `item ${i} position[${k}]`);
       for (let k = 0; k < 4; k++) sameBits(out.poses[i].quaternion[k], it.rotation[k], `item ${i} rotation[${k}]`);

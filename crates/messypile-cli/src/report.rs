@@ -7,11 +7,12 @@ use messypile::{layout_pile, Config, Family, Item, Mode, Pile, Pose3};
 use std::fmt::Write as _;
 use std::time::Instant;
 
-/// The friction coefficient the report takes as unlimited (dimensionless):
-/// an item still out of equilibrium at μ = 1 000 (a friction angle of
-/// 89.94°) rests in a pose no friction could hold, so it is the layout's
-/// own failure, not the friction limit of its fixed 2D poses.
-pub const UNLIMITED_FRICTION: f64 = 1000.0;
+/// The friction coefficient the report takes as unlimited (dimensionless),
+/// the layout's own ([`messypile::friction::UNLIMITED_FRICTION`]): an item
+/// still out of equilibrium at μ = 1 000 (a friction angle of 89.94°)
+/// rests in a pose no friction could hold, so it is the layout's own
+/// failure, not the friction limit of its fixed 2D poses.
+pub use messypile::friction::UNLIMITED_FRICTION;
 
 /// All measures of one laid-out pile.
 pub struct PileMeasures {
@@ -120,6 +121,11 @@ struct Row {
     /// Of `not_eq_given_held`, those still out with friction all but
     /// unlimited ([`UNLIMITED_FRICTION`]): poses no friction holds.
     not_eq_any_friction: usize,
+    /// Items the layout lists unbalanced ([`messypile::Layout::unbalanced`]).
+    unbalanced: usize,
+    /// Of `not_eq_given_held`, those the layout lists unbalanced: the
+    /// failures it knows of.
+    unbalanced_out: usize,
     tilts: Vec<f64>,
     times: Vec<f64>,
 }
@@ -149,9 +155,9 @@ pub fn run_report(plan: &ReportPlan) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | of them not reported past friction | out with those reported held | of those, out at μ = 1 000 | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
+        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | of them not reported past friction | out with those reported held | of those, out at μ = 1 000 | listed unbalanced / of them out | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut total_piles = 0usize;
     for &family in &plan.families {
         for &count in &plan.counts {
@@ -182,6 +188,8 @@ pub fn run_report(plan: &ReportPlan) -> String {
                             .not_in_equilibrium
                     };
                     row.not_eq_given_held += held_out.len();
+                    row.unbalanced += out.unbalanced.len();
+                    row.unbalanced_out += held_out.iter().filter(|i| out.unbalanced.contains(i)).count();
                     if !held_out.is_empty() {
                         let unlimited =
                             EquilibriumParams { friction: UNLIMITED_FRICTION, ..EquilibriumParams::default() };
@@ -196,7 +204,7 @@ pub fn run_report(plan: &ReportPlan) -> String {
                 row.times.sort_by(f64::total_cmp);
                 let _ = writeln!(
                     s,
-                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {:.0} |",
+                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {} | {} | {} / {} | {:.2} | {:.2} | {:.2} | {:.0} |",
                     row.piles,
                     fmt_um(row.max_pen),
                     fmt_um(row.max_below),
@@ -208,6 +216,8 @@ pub fn run_report(plan: &ReportPlan) -> String {
                     row.not_eq_unreported,
                     row.not_eq_given_held,
                     row.not_eq_any_friction,
+                    row.unbalanced,
+                    row.unbalanced_out,
                     percentile(&row.tilts, 0.5),
                     percentile(&row.tilts, 0.95),
                     row.tilts.last().copied().unwrap_or(0.0),

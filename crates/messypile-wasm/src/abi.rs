@@ -14,10 +14,12 @@ use messypile::{Box3, Error, Item, ItemRef, Layout, Pose2, Pose3, Support, Vec3}
 pub const ITEM_STRIDE: usize = 10;
 /// `f64`s per pose: `position.x, .y, .z, rotation.x, .y, .z, .w`.
 pub const POSE_STRIDE: usize = 7;
-/// `f64`s per item detail: `com.x, com.z, support, past_friction, p0.xyz,
+/// `f64`s per item detail: `com.x, com.z, support, friction, p0.xyz,
 /// p1.xyz, p2.xyz` — `support` is 0 for the table, 1 for a plane through
 /// the three points `p0..p2` (mode `seed`), 2 for contacts (mode
 /// `believable`, see the contact buffer); the points are 0 otherwise.
+/// `friction` is 0, 1 when the item is in `Layout::past_friction`, 2 when
+/// in `Layout::unbalanced`.
 pub const DETAIL_STRIDE: usize = 13;
 /// `f64`s per contact: `item, below (−1: the table), point.x, .y, .z,
 /// force` (force in units of the item's weight).
@@ -30,8 +32,9 @@ pub const MEASURE_STRIDE: usize = 4;
 pub const SUMMARY_LEN: usize = 8;
 /// `f64`s of the layout report: `mode, iterations, converged, pivots,
 /// optimal, max_lift, rows, max_settle, past_friction_count, unsettled,
-/// reused, restarted` (mode `seed`: only `mode` and zeros).
-pub const REPORT_LEN: usize = 12;
+/// reused, restarted, unbalanced_count` (mode `seed`: only `mode` and
+/// zeros).
+pub const REPORT_LEN: usize = 13;
 /// `f64`s of the arrangement parameters (see [`arrange`]).
 pub const PARAMS_LEN: usize = 16;
 
@@ -187,7 +190,13 @@ pub fn encode_poses(layout: &Layout, buf: &mut Vec<f64>) {
 pub fn encode_details(layout: &Layout, buf: &mut Vec<f64>) {
     buf.clear();
     for (i, r) in layout.items.iter().enumerate() {
-        let past = f64::from(u8::from(layout.past_friction.contains(&i)));
+        let past = if layout.past_friction.binary_search(&i).is_ok() {
+            1.0
+        } else if layout.unbalanced.binary_search(&i).is_ok() {
+            2.0
+        } else {
+            0.0
+        };
         let mut row = [0.0; DETAIL_STRIDE];
         row[0] = r.center_of_mass.x;
         row[1] = r.center_of_mass.z;
@@ -243,6 +252,7 @@ pub fn encode_report(layout: &Layout) -> [f64; REPORT_LEN] {
         out[10] = r.reused as f64;
         out[11] = f64::from(u8::from(r.restarted));
     }
+    out[12] = layout.unbalanced.len() as f64;
     out
 }
 

@@ -465,6 +465,10 @@ pub struct ContactForce {
     /// axis, `point` then the item's corner there) and its horizontal part
     /// is held by the item's fixed 2D pose.
     pub force: f64,
+    /// The unit direction the force pushes the item in (see `force`): +Y,
+    /// the normal of the face below, or the side contact's axis. The force
+    /// itself is `direction × force / direction.y`.
+    pub direction: Vec3,
 }
 
 /// Diagnostics of a believable layout.
@@ -1667,6 +1671,8 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     let mut closing = 0u32;
     let mut vertical = false;
     let mut plane_best: Option<Snapshot> = None;
+    // Whether `best` is a polished state (its pair forces vertical).
+    let mut best_vertical = false;
     let mut polish_reverted = false;
     let features = model == RowModel::Features;
     let mut prev_polish_delta: Option<Vec<Theta>> = None;
@@ -1870,6 +1876,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             next = if last { NextRows::Build } else { NextRows::Candidate };
             current_merit = Some(cand_merit);
             best = (cand_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
+            best_vertical = vertical;
             // The report describes the state returned: was its LP solved?
             report.optimal = round.optimal;
             let done = iter > 0 && round.optimal && small;
@@ -1956,6 +1963,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     if vertical && (!report.converged || worse) {
         if let Some(b) = plane_best.take() {
             best = b;
+            best_vertical = false;
             polish_reverted = true;
             report.converged = true;
         }
@@ -2009,18 +2017,19 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         match kinds[id] {
             RowKind::Table(c) => {
                 let point = poses[r.up].transform_point(items[r.up].bbox.corners()[c]);
-                per[r.up].push(ContactForce { below: None, point, force: l });
+                per[r.up].push(ContactForce { below: None, point, force: l, direction: Vec3::Y });
             }
             RowKind::Pair { below, point, .. } => {
                 let y = Plane::from_point_normal(poses[r.up].transform_point(items[r.up].bbox.min), poses[r.up].up())
                     .height_at(point);
-                per[r.up].push(ContactForce { below: Some(below), point: point.with_y(y), force: l });
+                let direction = if best_vertical { Vec3::Y } else { poses[below].up() };
+                per[r.up].push(ContactForce { below: Some(below), point: point.with_y(y), force: l, direction });
             }
             RowKind::Side { below, corners, axis } => {
                 // The multiplier is the force along the axis; its vertical
                 // part, as for every other contact.
                 let point = poses[r.up].transform_point(items[r.up].bbox.corners()[corners.0]);
-                per[r.up].push(ContactForce { below: Some(below), point, force: l * axis.y });
+                per[r.up].push(ContactForce { below: Some(below), point, force: l * axis.y, direction: axis });
             }
             RowKind::Bound(_) => {
                 if l > UNSETTLED_FORCE * items[r.up].mass && !held[r.up] {

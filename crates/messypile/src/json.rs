@@ -441,11 +441,11 @@ pub fn write_layout(pile: &Pile, layout: &Layout) -> String {
 /// "report": { "iterations": 3, "converged": true, "optimal": true,
 ///             "pivots": 145, "rows": 2226, "max_lift_m": 8.6e-11,
 ///             "max_settle_m": 0, "unsettled": 0, "restarted": false,
-///             "past_friction": ["QS"] }
+///             "past_friction": ["QS"], "unbalanced": [] }
 /// ```
 ///
 /// (the fields of [`crate::believable::BelievableReport`], lengths in metres, and the
-/// ids of [`Layout::past_friction`]). An item's `contacts` is a list of
+/// ids of [`Layout::past_friction`] and [`Layout::unbalanced`]). An item's `contacts` is a list of
 /// `{ "below": "7H", "point": [x, y, z], "force": 0.42 }`: the item below
 /// (`null`: the table), the world point, and the vertical force in units of
 /// g times the unit of the items' `mass` ([`crate::believable::ContactForce`]).
@@ -465,14 +465,18 @@ pub fn write_layout_with(pile: &Pile, layout: &Layout, contacts: bool) -> String
         num(&mut out, r.max_lift);
         out.push_str(",\"max_settle_m\":");
         num(&mut out, r.max_settle);
-        let _ = write!(out, ",\"unsettled\":{},\"restarted\":{},\"past_friction\":[", r.unsettled, r.restarted);
-        for (k, &i) in layout.past_friction.iter().enumerate() {
-            if k > 0 {
-                out.push(',');
+        let _ = write!(out, ",\"unsettled\":{},\"restarted\":{}", r.unsettled, r.restarted);
+        for (name, list) in [("past_friction", &layout.past_friction), ("unbalanced", &layout.unbalanced)] {
+            let _ = write!(out, ",\"{name}\":[");
+            for (k, &i) in list.iter().enumerate() {
+                if k > 0 {
+                    out.push(',');
+                }
+                out.push_str(&Value::from(items[i].id.as_str()).to_string());
             }
-            out.push_str(&Value::from(items[i].id.as_str()).to_string());
+            out.push(']');
         }
-        out.push_str("]},\n");
+        out.push_str("},\n");
     }
     let with_contacts = contacts && layout.report.is_some();
     write_items(&mut out, items, layout.poses(), |out, k| {

@@ -9,6 +9,7 @@
 
 use crate::believable::{layout_believable_from, BelievableReport, ContactForce, PileState};
 use crate::error::Error;
+use crate::friction::{certify, FrictionCertificate};
 use crate::geom::{Plane, Pose2, Pose3, Quat, Vec2, Vec3};
 use crate::item::{Item, Pile};
 use crate::mass::{footprint_polygon, load_centers, seed_centers_of_mass, SeedMassParams};
@@ -70,7 +71,8 @@ pub struct Config {
     /// support weight 0.3). Mode `seed` only.
     pub seed_mass: SeedMassParams,
     /// Friction coefficient μ (default 0.5): items of mode `believable`
-    /// resting at a tilt past `atan μ` would slide, and are reported in
+    /// that contact forces inside friction cones of half-angle `atan μ`
+    /// cannot balance would slide, and are reported in
     /// [`Layout::past_friction`].
     pub friction: f64,
     /// Bound on the rounds of sequential linear programming of mode
@@ -154,9 +156,17 @@ pub struct Layout {
     pub items: Vec<ItemResult>,
     /// Mode `believable`: rounds, convergence, lifts.
     pub report: Option<BelievableReport>,
-    /// Mode `believable`: items tilted past the friction angle `atan μ`,
-    /// which a real table would let slide.
+    /// Mode `believable`: items that need more friction than μ to stand,
+    /// which a real table would let slide ([`crate::friction`]: no contact
+    /// forces inside the friction cones balance them, forces that would
+    /// with μ = [`UNLIMITED_FRICTION`](crate::friction::UNLIMITED_FRICTION)),
+    /// in placement order.
     pub past_friction: Vec<usize>,
+    /// Mode `believable`: items the layout failed to rest, in placement
+    /// order: not balanced by any contact forces its certificate found,
+    /// even with unlimited friction ([`crate::friction`]; the certificate
+    /// is sufficient, not necessary, so an item listed here may yet stand).
+    pub unbalanced: Vec<usize>,
     /// Mode `believable`: where a layout of the same pile with more items
     /// can start from ([`layout_from`]).
     pub state: Option<PileState>,
@@ -229,9 +239,8 @@ pub fn layout_pile_from(previous: Option<&Layout>, pile: &Pile, config: &Config)
             let items = pile.items();
             let start = previous.and_then(|p| p.state.as_ref());
             let (poses, contacts, report, state) = layout_believable_from(items, config, start);
-            let friction_angle = libm::atan(config.friction.max(0.0));
-            let past_friction =
-                poses.iter().enumerate().filter(|(_, p)| p.tilt() > friction_angle).map(|(i, _)| i).collect();
+            let FrictionCertificate { past_friction, unbalanced, .. } =
+                certify(items, &poses, &contacts, config.friction);
             let items = items
                 .iter()
                 .zip(poses)
@@ -243,7 +252,14 @@ pub fn layout_pile_from(previous: Option<&Layout>, pile: &Pile, config: &Config)
                     contacts,
                 })
                 .collect();
-            Layout { mode: Mode::Believable, items, report: Some(report), past_friction, state: Some(state) }
+            Layout {
+                mode: Mode::Believable,
+                items,
+                report: Some(report),
+                past_friction,
+                unbalanced,
+                state: Some(state),
+            }
         }
     }
 }
@@ -382,7 +398,14 @@ fn layout_seed(items: &[Item], config: &Config) -> Layout {
         tops.push(top_face(item, result.pose));
         results.push(result);
     }
-    Layout { mode: Mode::Seed, items: results, report: None, past_friction: Vec::new(), state: None }
+    Layout {
+        mode: Mode::Seed,
+        items: results,
+        report: None,
+        past_friction: Vec::new(),
+        unbalanced: Vec::new(),
+        state: None,
+    }
 }
 
 const TABLE_SEARCH: SupportSearch = SupportSearch { support: Support::Table, steps: 0, passes: 0, converged: true };

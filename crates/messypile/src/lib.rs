@@ -40,6 +40,8 @@
 //! | [`believable`] | mode `believable`: the pile as one LP on real geometry |
 //! | [`pile_lp`] | the structured active-set LP solver of the pile |
 //! | [`simplex`] | the exact three-variable LP (one item's support plane) |
+//! | [`friction`] | which items friction holds: a certificate from the exact contacts |
+//! | [`dense_lp`] | a small dense LP with two objectives in order (the certificate's) |
 //! | [`spatial`] | broad phase: which items can overlap (sort and sweep) |
 //! | [`mass`] | the seed's effective centres of mass |
 //! | [`layout`](mod@layout) | the pile: items → 3D poses, per [`Mode`] |
@@ -54,9 +56,11 @@
 pub mod arrange;
 pub mod believable;
 pub mod check;
+pub mod dense_lp;
 #[cfg(feature = "equilibrium")]
 pub mod equilibrium;
 pub mod error;
+pub mod friction;
 pub mod geom;
 mod groups;
 pub mod item;

@@ -6,7 +6,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use messypile::check::{measure, CONTACT_TOLERANCE_M};
-use messypile::equilibrium::{equilibrium, EquilibriumParams};
+use messypile::equilibrium::{equilibrium, equilibrium_holding, EquilibriumParams};
 use messypile::layout::seed_support_hull;
 use messypile::simplex::solve_lp3;
 use messypile::{layout, poker_card_box, Box3, Config, Family, Item, Mode, Pose2, Pose3, Support};
@@ -337,17 +337,15 @@ fn card_piles_come_to_rest_on_contacts_alone() {
 /// Lays out a fan of `count` cards and asserts that its SLP converged in
 /// fewer than `max_exchanges` LP exchanges over all its rounds, with no
 /// item held by a trust bound, and that every card is in equilibrium (the
-/// exact-cone check) or reported past friction.
+/// exact-cone check) with the cards reported past friction held.
 fn assert_fan_comes_to_rest(count: usize, seed: u64, max_exchanges: u32) {
     let items = Family::Fan.generate(count, seed);
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
     let r = out.report.clone().unwrap();
     assert!(r.converged && r.unsettled == 0 && r.pivots < max_exchanges, "{r:?}");
     let poses: Vec<Pose3> = out.poses().collect();
-    let e = equilibrium(&items, &poses, EquilibriumParams::default());
-    let out_not_past: Vec<usize> =
-        e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
-    assert_eq!(out_not_past, Vec::<usize>::new());
+    let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
+    assert_eq!(e.not_in_equilibrium, Vec::<usize>::new());
 }
 
 /// The report's fan of 100 cards k = 29 (seed (1 + 29) · 0x9E3779B9 + 100):
@@ -474,16 +472,17 @@ fn deal_of_200_report_pile_8_rests_a_card_corner_on_a_cards_edge() {
 /// The report's pile of `count` items of `family` with index `k` (seed
 /// `(1 + k) × 0x9E3779B9 + count`), laid out in mode believable: asserts it
 /// neither intersects nor floats, and returns its report and the items out
-/// of equilibrium that the layout does not report past friction.
+/// of equilibrium with those it reports past friction held (the report's
+/// measure; before session 19, with the tilt rule, this was the items out
+/// in the free check and not listed).
 fn report_pile(family: Family, count: usize, k: u64) -> (messypile::believable::BelievableReport, Vec<usize>) {
     let items = family.generate(count, (1 + k) * 0x9E37_79B9 + count as u64);
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
     let poses: Vec<Pose3> = out.poses().collect();
     let m = measure(&items, &poses);
     assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
-    let e = equilibrium(&items, &poses, EquilibriumParams::default());
-    let not_past = e.not_in_equilibrium.iter().copied().filter(|i| !out.past_friction.contains(i)).collect();
-    (out.report.unwrap(), not_past)
+    let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
+    (out.report.unwrap(), e.not_in_equilibrium)
 }
 
 fn report_thick_52(k: u64) -> (messypile::believable::BelievableReport, Vec<usize>) {
@@ -644,4 +643,26 @@ fn thick_52_report_pile_41_reopens_the_trust_regions_of_held_items() {
     // such a stop the held items' regions now reopen and the rounds go on.
     let (_, not_past) = report_thick_52(41);
     assert!(not_past.len() <= 6, "out of equilibrium, not past friction: {not_past:?}");
+}
+
+/// The friction certificate (`messypile::friction`) against the exact
+/// check: with the items the layout lists (past friction and unbalanced)
+/// held, every other item stands, on the report's thick piles of 10 and
+/// six of its thick piles of 52. k = 34 of 52 is the regression: while the
+/// certificate also let forces act at the pile LP's own contact points
+/// (up to ~1 µm off the exact contact regions), it certified die 6 there,
+/// and the check, which has only the regions, found it out.
+#[test]
+fn friction_certificate_lists_every_item_the_exact_check_finds_out() {
+    for (count, ks) in [(10, 0..42), (52, 30..36)] {
+        for k in ks {
+            let items = Family::Thick.generate(count, (1 + k) * 0x9E37_79B9 + count as u64);
+            let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+            let poses: Vec<Pose3> = out.poses().collect();
+            let mut listed = out.past_friction.clone();
+            listed.extend(&out.unbalanced);
+            let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &listed);
+            assert_eq!(e.not_in_equilibrium, Vec::<usize>::new(), "thick {count} k {k}, listed {listed:?}");
+        }
+    }
 }

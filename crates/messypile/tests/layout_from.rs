@@ -7,7 +7,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use messypile::check::measure;
-use messypile::equilibrium::{equilibrium, EquilibriumParams};
+use messypile::equilibrium::{equilibrium_holding, EquilibriumParams};
 use messypile::{layout, layout_from, Config, Family, Item, Layout, Mode, Pose2, Pose3};
 use proptest::prelude::*;
 
@@ -26,17 +26,15 @@ fn bits(l: &Layout) -> Vec<u64> {
 }
 
 /// Penetration, floating and equilibrium, as `messypile report` counts
-/// them: items out of equilibrium that the layout did not report past
-/// friction.
+/// them: items out of equilibrium with those the layout reports past
+/// friction held.
 fn assert_rests(items: &[Item], l: &Layout) {
     let poses: Vec<Pose3> = l.poses().collect();
     let m = measure(items, &poses);
     assert!(m.max_penetration <= 1e-6, "penetration {}", m.max_penetration);
     assert_eq!(m.floating, 0, "floating items");
-    let e = equilibrium(items, &poses, EquilibriumParams::default());
-    let unreported: Vec<usize> =
-        e.not_in_equilibrium.iter().copied().filter(|i| !l.past_friction.contains(i)).collect();
-    assert!(unreported.is_empty(), "out of equilibrium: {unreported:?}");
+    let e = equilibrium_holding(items, &poses, EquilibriumParams::default(), &l.past_friction);
+    assert!(e.not_in_equilibrium.is_empty(), "out of equilibrium: {:?}", e.not_in_equilibrium);
 }
 
 #[test]

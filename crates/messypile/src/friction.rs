@@ -1,0 +1,515 @@
+//! Which items of a laid-out pile friction holds: a certificate, built top
+//! down from the pile's exact contacts (DESIGN §3, Friction).
+//!
+//! The pile LP ([`crate::believable`]) balances each item's weight along
+//! the three directions it moves in (height and the two tilts); its 2D pose
+//! is fixed, so the horizontal part of its contact forces and any twist
+//! about the vertical are left to friction. Whether friction can carry them
+//! depends on every contact's cone, not on the item's own tilt alone.
+//! Sessions 1–18 reported an item past friction when its own tilt exceeded
+//! `atan μ`; measured against the exact check, that rule both missed items
+//! (thick piles of 52: 120 items out with those reported held, most of
+//! them standing at μ = 1 000, so friction-limited) and reported items that
+//! stand (a leaning card held at both ends, as a ladder is: fans of 200
+//! cards, 1 023 reported of which 654 stand).
+//!
+//! The certificate finds contact forces that balance the items one by one,
+//! from the last placed down. Item `i` is balanced by forces at the points
+//! of its contacts with earlier items and the table
+//! ([`crate::check::contacts`], the contacts and points the equilibrium
+//! check uses), each force
+//! inside the pyramid of [`PYRAMID_SIDES`] sides inscribed in its friction
+//! cone, against its weight and the reactions of the forces the later
+//! items chose. That is one small LP per item ([`crate::dense_lp`]): least
+//! imbalance first, then, among the balancing forces, the nearest to the
+//! pile LP's own forces, so that the loads handed down are those the pile
+//! LP balanced the items below with.
+//!
+//! When that fails, the item is re-balanced together with its neighbours
+//! laid after it (at most [`REPAIR_ITEMS`], breadth first over the contact
+//! graph): one LP over all their contacts that lead to the table, to an
+//! item not yet balanced, or to another member, the others' forces kept,
+//! so that every item balanced before stays balanced. The pile LP's
+//! linearised forces and the exact ones differ by a little on every item,
+//! and an item that the LP rests on a single corner under a stack cannot
+//! take that little from each of the items above it (a 100-card deal:
+//! 5 cards; with the repair, none).
+//!
+//! * An item so balanced stands: the forces found balance it exactly and
+//!   lie inside the cones.
+//! * An item not balanced at μ but balanced at [`UNLIMITED_FRICTION`] needs
+//!   more friction than μ: [`FrictionCertificate::past_friction`].
+//! * An item not balanced even then is one the layout failed to rest:
+//!   [`FrictionCertificate::unbalanced`].
+//!
+//! An item of either list hands down the forces of its least imbalance at
+//! μ, inside the cones; later repairs treat it as held (as the table is:
+//! its push on its neighbours may be any force in their cones), as the
+//! report's check does with the items listed past friction.
+//!
+//! The certificate is sufficient, not necessary: forces are chosen item by
+//! item and repaired only locally, so an item may be listed though some
+//! other choice of forces would balance it. Measured (the report's seeds,
+//! against the exact check at μ = 1 000): fans of 200 cards list items
+//! that stand; see README, "What mode believable does not do yet".
+
+use crate::believable::ContactForce;
+use crate::check::{boxes, contacts, tangents, Contact, CONTACT_TOLERANCE_M};
+use crate::dense_lp::solve_lex;
+use crate::geom::{Pose3, Vec3};
+use crate::item::Item;
+
+/// Sides of the pyramid inscribed in each friction cone (its edges lie on
+/// the cone). With 8, the pyramid admits every force within
+/// `cos(π/8) ≈ 0.924` of the cone's half-angle tangent; 4 would admit only
+/// `cos(π/4) ≈ 0.707` of it.
+pub const PYRAMID_SIDES: usize = 8;
+
+/// The friction coefficient taken as unlimited (a friction angle of
+/// 89.94°): an item not balanced with it is not held by friction at all.
+pub const UNLIMITED_FRICTION: f64 = 1000.0;
+
+/// An item whose largest residual (forces in units of its weight, torques in
+/// units of its weight times its half-diagonal, as the equilibrium check
+/// scales them) is at most this is balanced (dimensionless). The LP's
+/// residuals are rounding, ~1e-14; the check's own tolerance is 1e-3.
+pub const CERTIFIED_IMBALANCE: f64 = 1e-8;
+
+/// Pivot limit of one item's LP, per row and column of it.
+pub const PIVOTS_PER_ENTRY: u32 = 4;
+
+/// `(cos, sin)` of the pyramid's edge directions, `k · π/4`.
+const EDGES: [(f64, f64); PYRAMID_SIDES] = {
+    let h = core::f64::consts::FRAC_1_SQRT_2;
+    [(1.0, 0.0), (h, h), (0.0, 1.0), (-h, h), (-1.0, 0.0), (-h, -h), (0.0, -1.0), (h, -h)]
+};
+
+/// What the certificate found.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FrictionCertificate {
+    /// Items not balanced with friction μ but balanced with
+    /// [`UNLIMITED_FRICTION`]: a real table would let them slide.
+    pub past_friction: Vec<usize>,
+    /// Items not balanced even with [`UNLIMITED_FRICTION`].
+    pub unbalanced: Vec<usize>,
+    /// Per item, its largest residual at μ (see [`CERTIFIED_IMBALANCE`]);
+    /// `f64::INFINITY` for an item whose LP failed.
+    pub imbalance: Vec<f64>,
+}
+
+/// Cost of departing from the pile LP's force on a table contact, relative
+/// to one on an item (dimensionless): a departure on the table hands
+/// nothing down, one on an item changes the loads of the items below it,
+/// and down a chain of leaning cards (a ribbon fan of 200) those changes
+/// added up to 1.5 % of the whole chain's weight on its first card.
+/// Measured against a cost of 1 (the report's seeds): fans of 200 (12
+/// piles) 22 → 20 items listed unbalanced, thick piles of 52 95 → 94,
+/// mixed piles of 100 19 → 18; the items out with those listed past
+/// friction held 110 → 109 on thick 52, the same elsewhere.
+pub const TABLE_DEVIATION_COST: f64 = 1e-3;
+
+/// Items a repair may re-balance together (module doc). Measured on the
+/// report's mixed piles of 52 (42 piles): 8 lists 6 items, 5 of which the
+/// exact check finds standing, in 0.23 s of certificates; 32 lists 5, 4
+/// standing, in 7.0 s (the LP's tableau grows with the square of the set).
+pub const REPAIR_ITEMS: usize = 8;
+
+/// Certifies which items of a laid-out pile friction `mu` holds, with the
+/// pile LP's forces `preferred` (per item, as [`crate::ItemResult::contacts`];
+/// may be empty) as the loads to hand down where they balance.
+#[must_use]
+pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>], mu: f64) -> FrictionCertificate {
+    let n = items.len().min(poses.len());
+    let b = boxes(&items[..n], &poses[..n]);
+    let cs = contacts(&b, CONTACT_TOLERANCE_M);
+    let mu = if mu >= 0.0 { mu } else { 0.0 };
+    let mut supports: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut loaded_by: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (k, c) in cs.iter().enumerate() {
+        supports[c.b].push(k);
+        if let Some(a) = c.a {
+            loaded_by[a].push(k);
+        }
+    }
+    let lp_of = |i: usize| preferred.get(i).map_or(&[][..], Vec::as_slice);
+    // Forces act at the points of the exact contact regions only, so that
+    // the forces found are ones the equilibrium check may choose. (Adding
+    // the pile LP's own contact points, up to ~1 µm off those regions, made
+    // the LP's forces exactly reproducible but let 8 items of the report's
+    // thick piles of 52 be certified that the check finds out.)
+    let points: Vec<Vec<Vec3>> = cs.iter().map(|c| c.points.clone()).collect();
+    let ctx = Pile {
+        items: &items[..n],
+        boxes: &b,
+        contacts: &cs,
+        points: &points,
+        supports: &supports,
+        loaded_by: &loaded_by,
+    };
+    let mut chosen: Vec<Vec<Vec3>> = points.iter().map(|p| vec![Vec3::ZERO; p.len()]).collect();
+    let mut reported = vec![false; n];
+    let mut out = FrictionCertificate { imbalance: vec![0.0; n], ..FrictionCertificate::default() };
+    for i in (0..n).rev() {
+        // The pile LP's force on each support, as a resultant and its torque
+        // about the item's centre.
+        let center = b[i].center;
+        let pref: Vec<(Vec3, Vec3)> = supports[i]
+            .iter()
+            .map(|&k| {
+                let mut acc = (Vec3::ZERO, Vec3::ZERO);
+                for f in lp_of(i).iter().filter(|f| f.below == cs[k].a && f.direction.y > 1e-9) {
+                    let force = f.direction * (f.force / f.direction.y);
+                    acc.0 += force;
+                    acc.1 += (f.point - center).cross(force);
+                }
+                acc
+            })
+            .collect();
+        let own = ctx.free_contacts(i, &[i], &reported);
+        let mut pref = pref;
+        pref.resize(own.len(), (Vec3::ZERO, Vec3::ZERO));
+        let alone = ctx.balance(&[i], &own, &chosen, mu, Some(&pref));
+        if alone.as_ref().is_some_and(|r| r.residual <= CERTIFIED_IMBALANCE) {
+            ctx.apply(&own, alone, &mut chosen);
+            continue;
+        }
+        // Re-balance it with its neighbours above, whose choices made its
+        // loads.
+        let set = ctx.neighbourhood(i, &reported);
+        if set.len() > 1 || ctx.loaded_by[i].iter().any(|&k| reported[cs[k].b]) {
+            let free = ctx.free_contacts(i, &set, &reported);
+            let joint = ctx.balance(&set, &free, &chosen, mu, None);
+            if joint.as_ref().is_some_and(|r| r.residual <= CERTIFIED_IMBALANCE) {
+                ctx.apply(&free, joint, &mut chosen);
+                continue;
+            }
+        }
+        out.imbalance[i] = alone.as_ref().map_or(f64::INFINITY, |r| r.residual);
+        reported[i] = true;
+        let big = UNLIMITED_FRICTION.max(mu);
+        let stands = |set: &[usize]| {
+            let free = ctx.free_contacts(i, set, &reported);
+            ctx.balance(set, &free, &chosen, big, None).is_some_and(|r| r.residual <= CERTIFIED_IMBALANCE)
+        };
+        let stands = stands(&[i]) || (set.len() > 1 && stands(&set));
+        if stands {
+            out.past_friction.push(i);
+        } else {
+            out.unbalanced.push(i);
+        }
+        // What it hands down: its forces of least imbalance at μ.
+        ctx.apply(&own, alone, &mut chosen);
+    }
+    out.past_friction.reverse();
+    out.unbalanced.reverse();
+    out
+}
+
+/// The pile's contacts, for the balance LPs.
+struct Pile<'a> {
+    items: &'a [Item],
+    boxes: &'a [crate::check::Obb],
+    contacts: &'a [Contact],
+    points: &'a [Vec<Vec3>],
+    supports: &'a [Vec<usize>],
+    loaded_by: &'a [Vec<usize>],
+}
+
+/// A balance LP's answer: per free contact, per point, a force; and the
+/// largest scaled residual over the items balanced.
+struct Balanced {
+    forces: Vec<Vec<Vec3>>,
+    residual: f64,
+}
+
+impl Pile<'_> {
+    /// Item `i` and the unreported items after it that touch it, or touch
+    /// those (breadth first, in contact order), at most [`REPAIR_ITEMS`].
+    fn neighbourhood(&self, i: usize, reported: &[bool]) -> Vec<usize> {
+        let mut set = vec![i];
+        let mut next = 0;
+        while next < set.len() && set.len() < REPAIR_ITEMS {
+            let x = set[next];
+            next += 1;
+            for &k in self.supports[x].iter().chain(&self.loaded_by[x]) {
+                let c = &self.contacts[k];
+                let y = if c.b == x { c.a } else { Some(c.b) };
+                if let Some(y) = y {
+                    if y > i && !reported[y] && !set.contains(&y) && set.len() < REPAIR_ITEMS {
+                        set.push(y);
+                    }
+                }
+            }
+        }
+        set
+    }
+
+    /// The contacts a repair of `set` (item `i` first, the rest laid after
+    /// it) may change: those holding up a member on the table, on an item
+    /// not balanced yet (before `i`), or on another member. The others
+    /// keep their forces, so every item outside the set keeps its balance.
+    fn free_contacts(&self, i: usize, set: &[usize], reported: &[bool]) -> Vec<usize> {
+        let mut free = Vec::new();
+        for &x in set {
+            for &k in &self.supports[x] {
+                if self.contacts[k].a.is_none_or(|a| a < i || set.contains(&a) || reported[a]) {
+                    free.push(k);
+                }
+            }
+            // A reported item is held, as the table is: its push on a member
+            // may be any force in the cone.
+            for &k in &self.loaded_by[x] {
+                if reported[self.contacts[k].b] {
+                    free.push(k);
+                }
+            }
+        }
+        free
+    }
+
+    /// Sets the forces of the contacts `free` from an LP's answer.
+    fn apply(&self, free: &[usize], answer: Option<Balanced>, chosen: &mut [Vec<Vec3>]) {
+        if let Some(answer) = answer {
+            for (&k, f) in free.iter().zip(answer.forces) {
+                chosen[k] = f;
+            }
+        }
+    }
+
+    /// The forces on the contacts `free` of least imbalance of the items
+    /// `set` at friction `mu`, the other contacts' forces as `chosen`; with
+    /// `preference` (per free contact, a resultant and its torque about its
+    /// upper item's centre), among those the nearest it. `None` when the LP
+    /// failed (never seen; the items then count as unbalanced).
+    fn balance(
+        &self,
+        set: &[usize],
+        free: &[usize],
+        chosen: &[Vec<Vec3>],
+        mu: f64,
+        preference: Option<&[(Vec3, Vec3)]>,
+    ) -> Option<Balanced> {
+        let local = |i: usize| set.iter().position(|&x| x == i);
+        let scale: Vec<(f64, f64)> = set
+            .iter()
+            .map(|&x| {
+                let w = self.items[x].mass;
+                (1.0 / w, 1.0 / (w * self.items[x].bbox.size().length() * 0.5))
+            })
+            .collect();
+        // What each member's free contacts must provide: its weight's
+        // balance less the forces of its other contacts.
+        let target: Vec<(Vec3, Vec3)> = set
+            .iter()
+            .map(|&x| {
+                let center = self.boxes[x].center;
+                let (mut f, mut m) = (Vec3::new(0.0, self.items[x].mass, 0.0), Vec3::ZERO);
+                for &k in self.supports[x].iter().chain(&self.loaded_by[x]) {
+                    if free.contains(&k) {
+                        continue;
+                    }
+                    let sign = if self.contacts[k].b == x { 1.0 } else { -1.0 };
+                    for (&p, &force) in self.points[k].iter().zip(&chosen[k]) {
+                        let g = force * sign;
+                        f = f - g;
+                        m = m - (p - center).cross(g);
+                    }
+                }
+                (f, m)
+            })
+            .collect();
+        let npoints: usize = free.iter().map(|&k| self.points[k].len()).sum();
+        let ngen = PYRAMID_SIDES * npoints;
+        let pref_rows = preference.map_or(0, |p| 6 * p.len());
+        let rows = 6 * set.len() + pref_rows;
+        let cols = ngen + 2 * rows;
+        let mut a = vec![0.0; rows * cols];
+        let mut rhs = vec![0.0; rows];
+        let norm = 1.0 / (1.0 + mu * mu).sqrt();
+        let mut col = 0;
+        for (s, &k) in free.iter().enumerate() {
+            let c = &self.contacts[k];
+            let (t1, t2) = tangents(c.normal);
+            for &p in &self.points[k] {
+                for &(cos, sin) in &EDGES {
+                    let g = (c.normal + (t1 * cos + t2 * sin) * mu) * norm;
+                    // +g on the upper item, −g on the lower.
+                    for (item, sign) in [(Some(c.b), 1.0), (c.a, -1.0)] {
+                        let Some(x) = item.and_then(local) else { continue };
+                        let (sf, st) = scale[x];
+                        let f = g * sign;
+                        let tq = (p - self.boxes[set[x]].center).cross(f);
+                        let v = [f.x * sf, f.y * sf, f.z * sf, tq.x * st, tq.y * st, tq.z * st];
+                        for (r, &e) in v.iter().enumerate() {
+                            a[(6 * x + r) * cols + col] = e;
+                            if sign > 0.0 && pref_rows > 0 {
+                                a[(6 * set.len() + 6 * s + r) * cols + col] = e;
+                            }
+                        }
+                    }
+                    col += 1;
+                }
+            }
+        }
+        for (x, &(f, m)) in target.iter().enumerate() {
+            let (sf, st) = scale[x];
+            rhs[6 * x..6 * x + 6].copy_from_slice(&[f.x * sf, f.y * sf, f.z * sf, m.x * st, m.y * st, m.z * st]);
+        }
+        if let Some(pref) = preference {
+            for (s, &(f, m)) in pref.iter().enumerate() {
+                let (sf, st) = local(self.contacts[free[s]].b).map_or((1.0, 1.0), |x| scale[x]);
+                let r = 6 * set.len() + 6 * s;
+                rhs[r..r + 6].copy_from_slice(&[f.x * sf, f.y * sf, f.z * sf, m.x * st, m.y * st, m.z * st]);
+            }
+        }
+        // A ± pair of slack columns per row: imbalance on the balance rows
+        // (first objective), distance from the preference on the others
+        // (second). Rows with a negative right-hand side are negated, so the
+        // slack with +1 starts basic.
+        let mut costs = [vec![0.0; cols], vec![0.0; cols]];
+        let mut basis = vec![0; rows];
+        for r in 0..rows {
+            let (plus, minus) = (ngen + 2 * r, ngen + 2 * r + 1);
+            a[r * cols + plus] = 1.0;
+            a[r * cols + minus] = -1.0;
+            let objective = usize::from(r >= 6 * set.len());
+            // Departing from the LP's forces on the table hands nothing
+            // down; on an item it changes that item's loads.
+            let weight = if objective == 1 && self.contacts[free[(r - 6 * set.len()) / 6]].a.is_none() {
+                TABLE_DEVIATION_COST
+            } else {
+                1.0
+            };
+            costs[objective][plus] = weight;
+            costs[objective][minus] = weight;
+            if rhs[r] < 0.0 {
+                rhs[r] = -rhs[r];
+                for x in &mut a[r * cols..(r + 1) * cols] {
+                    *x = -*x;
+                }
+                basis[r] = minus;
+            } else {
+                basis[r] = plus;
+            }
+        }
+        let limit = PIVOTS_PER_ENTRY.saturating_mul(u32::try_from(rows + cols).unwrap_or(u32::MAX));
+        let sol = solve_lex(&a, &rhs, [&costs[0], &costs[1]], &basis, limit).ok()?;
+        // The forces, and the residual of the balance they give.
+        let mut forces = Vec::with_capacity(free.len());
+        let mut sum = target.iter().map(|&(f, m)| (-f, -m)).collect::<Vec<_>>();
+        let mut col = 0;
+        for &k in free {
+            let c = &self.contacts[k];
+            let (t1, t2) = tangents(c.normal);
+            let mut per_point = Vec::with_capacity(self.points[k].len());
+            for &p in &self.points[k] {
+                let mut f = Vec3::ZERO;
+                for &(cos, sin) in &EDGES {
+                    let alpha = sol.x[col];
+                    if alpha > 0.0 {
+                        f += (c.normal + (t1 * cos + t2 * sin) * mu) * (norm * alpha);
+                    }
+                    col += 1;
+                }
+                for (item, sign) in [(Some(c.b), 1.0), (c.a, -1.0)] {
+                    let Some(x) = item.and_then(local) else { continue };
+                    let g = f * sign;
+                    sum[x].0 += g;
+                    sum[x].1 += (p - self.boxes[set[x]].center).cross(g);
+                }
+                per_point.push(f);
+            }
+            forces.push(per_point);
+        }
+        let residual = sum.iter().zip(&scale).fold(0.0, |acc: f64, (&(df, dm), &(sf, st))| {
+            [df.x * sf, df.y * sf, df.z * sf, dm.x * st, dm.y * st, dm.z * st].iter().fold(acc, |a, v| a.max(v.abs()))
+        });
+        Some(Balanced { forces, residual })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::{Box3, Pose2, Quat};
+    use crate::item::poker_card_box;
+
+    fn item(id: &str, bbox: Box3) -> Item {
+        Item::new(id, Pose2::new(0.0, 0.0, 0.0), bbox)
+    }
+
+    /// The pose with the box's centre at `center` and its up axis tilted by
+    /// `degrees` about world X.
+    fn tilted(center: Vec3, degrees: f64) -> Pose3 {
+        let t = degrees.to_radians();
+        let up = Vec3::new(0.0, libm::cos(t), libm::sin(t));
+        Pose3::new(center, Quat::from_up_to(up).unwrap_or(Quat::IDENTITY))
+    }
+
+    /// A 40 × 10 × 40 mm tile resting on a 300 × 20 × 300 mm slab tilted by
+    /// `degrees` (the slab itself floats: only the tile is asked about).
+    fn tile_on_slope(degrees: f64) -> FrictionCertificate {
+        let items = [item("slab", Box3::from_size(0.3, 0.02, 0.3)), item("tile", Box3::from_size(0.04, 0.01, 0.04))];
+        let slab = tilted(Vec3::new(0.0, 0.5, 0.0), degrees);
+        let tile = tilted(slab.position + slab.up() * 0.015, degrees);
+        certify(&items, &[slab, tile], &[], 0.5)
+    }
+
+    #[test]
+    fn a_card_flat_on_the_table_stands() {
+        let items = [item("c", poker_card_box())];
+        let c = certify(&items, &[tilted(Vec3::new(0.0, 0.00015, 0.0), 0.0)], &[], 0.5);
+        assert!(c.past_friction.is_empty() && c.unbalanced.is_empty(), "{c:?}");
+        assert!(c.imbalance[0] <= CERTIFIED_IMBALANCE, "{c:?}");
+    }
+
+    #[test]
+    fn a_card_in_the_air_is_unbalanced() {
+        let items = [item("c", poker_card_box())];
+        let c = certify(&items, &[tilted(Vec3::new(0.0, 0.01, 0.0), 0.0)], &[], 0.5);
+        assert_eq!(c.unbalanced, vec![0]);
+    }
+
+    #[test]
+    fn a_card_standing_on_one_edge_is_unbalanced_whatever_the_friction() {
+        // Tilted 30°, its lowest edge on the table: its weight acts beside
+        // the edge, a torque no force along the edge can balance.
+        let b = poker_card_box();
+        let t = 30f64.to_radians();
+        let y = b.max.y * libm::cos(t) + b.max.z * libm::sin(t);
+        let items = [item("c", b)];
+        let c = certify(&items, &[tilted(Vec3::new(0.0, y, 0.0), 30.0)], &[], 5.0);
+        assert_eq!(c.unbalanced, vec![0], "{c:?}");
+    }
+
+    #[test]
+    fn a_tile_on_a_slope_steeper_than_the_friction_angle_is_past_friction() {
+        // tan 35° = 0.70 > μ = 0.5: it would slide; with unlimited friction
+        // it would not.
+        let c = tile_on_slope(35.0);
+        assert!(c.past_friction.contains(&1) && !c.unbalanced.contains(&1), "{c:?}");
+    }
+
+    #[test]
+    fn a_tile_on_a_slope_within_the_friction_angle_stands() {
+        // tan 20° = 0.36, inside even the inscribed pyramid's 0.5 cos(π/8)
+        // = 0.46.
+        let c = tile_on_slope(20.0);
+        assert!(!c.past_friction.contains(&1) && !c.unbalanced.contains(&1), "{c:?}");
+        assert!(c.imbalance[1] <= CERTIFIED_IMBALANCE, "{c:?}");
+    }
+
+    #[test]
+    fn a_card_on_a_card_hands_its_weight_down() {
+        // Two cards flat, the second offset by 1 cm: both stand, so the
+        // lower one carries the upper one's weight inside its own contacts.
+        let items = [item("a", poker_card_box()), item("b", poker_card_box())];
+        let poses = [tilted(Vec3::new(0.0, 0.00015, 0.0), 0.0), tilted(Vec3::new(0.01, 0.00045, 0.0), 0.0)];
+        let c = certify(&items, &poses, &[], 0.5);
+        assert!(c.past_friction.is_empty() && c.unbalanced.is_empty(), "{c:?}");
+        // Without the lower card's contact with the table (lifted 1 µm past
+        // the contact tolerance, the upper with it) nothing stands.
+        let lifted = poses.map(|p| Pose3::new(p.position + Vec3::new(0.0, 2e-6, 0.0), p.rotation));
+        assert_eq!(certify(&items, &lifted, &[], 0.5).unbalanced, vec![0]);
+    }
+}
