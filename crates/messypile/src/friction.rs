@@ -58,6 +58,7 @@ use crate::check::{boxes, contacts, tangents, Contact, CONTACT_TOLERANCE_M};
 use crate::dense_lp::solve_lex;
 use crate::geom::{Pose3, Vec3};
 use crate::item::Item;
+use crate::predicates::{orient2d, Orientation};
 
 /// Sides of the pyramid inscribed in each friction cone (its edges lie on
 /// the cone). With 8, the pyramid admits every force within
@@ -150,9 +151,12 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
     let mut reported = vec![false; n];
     let mut out = FrictionCertificate { imbalance: vec![0.0; n], ..FrictionCertificate::default() };
     for i in (0..n).rev() {
+        let center = b[i].center;
+        if rests_on_the_table_alone(&supports[i], &loaded_by[i], &cs, center) {
+            continue;
+        }
         // The pile LP's force on each support, as a resultant and its torque
         // about the item's centre.
-        let center = b[i].center;
         let pref: Vec<(Vec3, Vec3)> = supports[i]
             .iter()
             .map(|&k| {
@@ -168,7 +172,9 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
         let own = ctx.free_contacts(i, &[i], &reported);
         let mut pref = pref;
         pref.resize(own.len(), (Vec3::ZERO, Vec3::ZERO));
-        let alone = ctx.balance(&[i], &own, &chosen, mu, Some(&pref));
+        // On the table alone, what it hands down is nothing: no preference.
+        let on_table = own.iter().all(|&k| cs[k].a.is_none());
+        let alone = ctx.balance(&[i], &own, &chosen, mu, if on_table { None } else { Some(&pref) });
         if alone.as_ref().is_some_and(|r| r.residual <= CERTIFIED_IMBALANCE) {
             ctx.apply(&own, alone, &mut chosen);
             continue;
@@ -203,6 +209,23 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
     out.past_friction.reverse();
     out.unbalanced.reverse();
     out
+}
+
+/// Whether an item stands on the table alone with nothing on it, its centre
+/// over its contact region with the table (exactly, by `orient2d`): then
+/// vertical forces at the region's corners balance it, inside any cone, and
+/// it hands nothing down, so no LP is needed. (A scattered 52-card pile:
+/// the certificate took 10.4 M instructions, as much as the layout.)
+fn rests_on_the_table_alone(supports: &[usize], loaded_by: &[usize], cs: &[Contact], center: Vec3) -> bool {
+    let [k] = supports else { return false };
+    let c = &cs[*k];
+    if c.a.is_some() || !loaded_by.is_empty() || c.points.len() < 3 {
+        return false;
+    }
+    let o = center.xz();
+    let ring = || c.points.iter().zip(c.points.iter().cycle().skip(1));
+    let side = |want: Orientation| ring().all(|(p, q)| orient2d(p.xz(), q.xz(), o) != want);
+    side(Orientation::Clockwise) || side(Orientation::CounterClockwise)
 }
 
 /// The pile's contacts, for the balance LPs.

@@ -135,7 +135,8 @@ proptest! {
     }
 }
 
-/// FNV-1a over the bits of every pose of a fixed corpus: the layouts are
+/// FNV-1a over the bits of every pose of a fixed corpus, and its friction
+/// lists ([`messypile::Layout::past_friction`], `unbalanced`): the layouts are
 /// bit-identical run to run (and, being plain IEEE arithmetic with `libm`,
 /// across targets). A change of this number is a change of behaviour.
 fn corpus_hash(mode: Mode) -> u64 {
@@ -143,13 +144,25 @@ fn corpus_hash(mode: Mode) -> u64 {
     for f in Family::ALL {
         for (n, seed) in [(2, 1), (7, 2), (20, 3)] {
             let out = layout(f.generate(n, seed), &Config::with_mode(mode)).unwrap();
+            let mut eat = |bits: u64| {
+                for b in bits.to_le_bytes() {
+                    h ^= u64::from(b);
+                    h = h.wrapping_mul(0x0000_0100_0000_01b3);
+                }
+            };
             for p in out.poses() {
                 for v in p.position.to_array().into_iter().chain(p.rotation.to_array()) {
-                    for b in v.to_bits().to_le_bytes() {
-                        h ^= u64::from(b);
-                        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-                    }
+                    eat(v.to_bits());
                 }
+            }
+            // The friction lists (mode believable's), each closed by a
+            // marker no index equals.
+            let lists = if mode == Mode::Believable { &[&out.past_friction, &out.unbalanced][..] } else { &[] };
+            for list in lists {
+                for &i in list.iter() {
+                    eat(i as u64);
+                }
+                eat(u64::MAX);
             }
         }
     }
@@ -167,6 +180,8 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+// Session 19: the hash takes in the friction lists too (the poses are
+// the same bits as session 18's 0xe11a_da37_d030_722e).
 // Session 17: the polish ends when its step moves no point by more than
 // the base length (`POLISH_CONVERGED_MOTION_M`), not when every slope and
 // height step is below 1e-7; polished piles only (was
@@ -189,7 +204,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0xe11a_da37_d030_722e;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x1f05_18ec_3787_38a9;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
