@@ -109,11 +109,29 @@ pub struct FrictionCertificate {
 /// friction held 110 → 109 on thick 52, the same elsewhere.
 pub const TABLE_DEVIATION_COST: f64 = 1e-3;
 
-/// Items a repair may re-balance together (module doc). Measured on the
-/// report's mixed piles of 52 (42 piles): 8 lists 6 items, 5 of which the
-/// exact check finds standing, in 0.23 s of certificates; 32 lists 5, 4
-/// standing, in 7.0 s (the LP's tableau grows with the square of the set).
-pub const REPAIR_ITEMS: usize = 8;
+/// Most items a repair re-balances together (module doc).
+pub const REPAIR_ITEMS: usize = 6;
+
+/// The sizes of the repairs tried in turn: a small one first, which most
+/// repairs need, then [`REPAIR_ITEMS`]. Measured over the report's seeds
+/// (thick piles of 52 and mixed of 100, 42 piles each; fans of 200, 8
+/// piles): items listed that the exact check finds standing, and the time
+/// of all the certificates (against the layouts' ~5 s, ~7.5 s, ~8 s):
+///
+/// | sizes | thick 52 | mixed 100 | fans 200 |
+/// |---|---|---|---|
+/// | 8 | 30, 1.57 s | 13, 0.89 s | — |
+/// | 3 then 8 | 20, 1.01 s | 18, 0.67 s | — |
+/// | 4 | 28, 0.21 s | 26, 0.28 s | 27, 0.09 s |
+/// | 6 | 19, 0.59 s | 12, 0.45 s | 25, 0.36 s |
+/// | 3 then 6 (this) | 17, 0.45 s | 8, 0.34 s | 23, 0.34 s |
+///
+/// (32: mixed piles of 52, 4 listed standing against 8's 5, in 7.0 s
+/// against 0.23 s: the LP's tableau grows with the square of the set.)
+/// The items out with those listed past friction held move both ways with
+/// it (thick 52: 109, 109, 94, 95, 95), since listing an item that stands
+/// also holds it.
+pub const REPAIR_SIZES: [usize; 2] = [3, REPAIR_ITEMS];
 
 /// Certifies which items of a laid-out pile friction `mu` holds, with the
 /// pile LP's forces `preferred` (per item, as [`crate::ItemResult::contacts`];
@@ -180,15 +198,27 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
             continue;
         }
         // Re-balance it with its neighbours above, whose choices made its
-        // loads.
-        let set = ctx.neighbourhood(i, &reported);
-        if set.len() > 1 || ctx.loaded_by[i].iter().any(|&k| reported[cs[k].b]) {
-            let free = ctx.free_contacts(i, &set, &reported);
-            let joint = ctx.balance(&set, &free, &chosen, mu, None);
-            if joint.as_ref().is_some_and(|r| r.residual <= CERTIFIED_IMBALANCE) {
-                ctx.apply(&free, joint, &mut chosen);
+        // loads: a few first, then more.
+        let mut set = vec![i];
+        let mut repaired = false;
+        for size in REPAIR_SIZES {
+            let wider = ctx.neighbourhood(i, &reported, size);
+            if wider.len() == set.len() && set.len() > 1 {
                 continue;
             }
+            set = wider;
+            if set.len() > 1 || ctx.loaded_by[i].iter().any(|&k| reported[cs[k].b]) {
+                let free = ctx.free_contacts(i, &set, &reported);
+                let joint = ctx.balance(&set, &free, &chosen, mu, None);
+                if joint.as_ref().is_some_and(|r| r.residual <= CERTIFIED_IMBALANCE) {
+                    ctx.apply(&free, joint, &mut chosen);
+                    repaired = true;
+                    break;
+                }
+            }
+        }
+        if repaired {
+            continue;
         }
         out.imbalance[i] = alone.as_ref().map_or(f64::INFINITY, |r| r.residual);
         reported[i] = true;
@@ -248,17 +278,17 @@ struct Balanced {
 impl Pile<'_> {
     /// Item `i` and the unreported items after it that touch it, or touch
     /// those (breadth first, in contact order), at most [`REPAIR_ITEMS`].
-    fn neighbourhood(&self, i: usize, reported: &[bool]) -> Vec<usize> {
+    fn neighbourhood(&self, i: usize, reported: &[bool], limit: usize) -> Vec<usize> {
         let mut set = vec![i];
         let mut next = 0;
-        while next < set.len() && set.len() < REPAIR_ITEMS {
+        while next < set.len() && set.len() < limit {
             let x = set[next];
             next += 1;
             for &k in self.supports[x].iter().chain(&self.loaded_by[x]) {
                 let c = &self.contacts[k];
                 let y = if c.b == x { c.a } else { Some(c.b) };
                 if let Some(y) = y {
-                    if y > i && !reported[y] && !set.contains(&y) && set.len() < REPAIR_ITEMS {
+                    if y > i && !reported[y] && !set.contains(&y) && set.len() < limit {
                         set.push(y);
                     }
                 }
