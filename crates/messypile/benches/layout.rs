@@ -2,12 +2,15 @@
 //! Group `layout/<mode>/<family>/<N>`; `drop/<family>/{scratch,from-state}/<N>`
 //! (mode `believable`: the N items laid out from scratch, and the N-th
 //! dropped on the laid-out N − 1, from their state: `layout_pile_from`);
-//! `check/<N>`.
+//! `check/<N>`; `friction/<family>/<N>` (mode `believable`'s friction
+//! certificate alone, on the believable layout of the pile: its share of
+//! `layout/believable`).
 
 #![allow(missing_docs)] // criterion_group! generates undocumented items.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use messypile::check::measure;
+use messypile::friction::certify;
 use messypile::{layout_pile, layout_pile_from, Config, Family, Mode, Pile, Pose3};
 use std::hint::black_box;
 use std::time::Duration;
@@ -76,5 +79,22 @@ fn checks(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, layouts, drops, checks);
+fn certificates(c: &mut Criterion) {
+    let config = Config::with_mode(Mode::Believable);
+    let mut group = c.benchmark_group("friction");
+    group.sample_size(10).warm_up_time(Duration::from_millis(300)).measurement_time(Duration::from_secs(2));
+    for family in Family::ALL {
+        let n = 52;
+        let Ok(pile) = Pile::new(family.generate(n, 1)) else { continue };
+        let out = layout_pile(&pile, &config);
+        let poses: Vec<Pose3> = out.poses().collect();
+        let forces: Vec<_> = out.items.iter().map(|r| r.contacts.clone()).collect();
+        group.bench_with_input(BenchmarkId::new(family.name(), n), &poses, |b, poses| {
+            b.iter(|| black_box(certify(pile.items(), black_box(poses), &forces, config.friction)));
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, layouts, drops, checks, certificates);
 criterion_main!(benches);

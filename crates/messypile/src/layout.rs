@@ -28,7 +28,7 @@ pub enum Mode {
     /// non-penetration (DESIGN §3, [`crate::believable`]). Guarantees no
     /// intersection past 1 µm and nothing floating on every input; every
     /// item in static equilibrium on card piles up to ~100 items, with the
-    /// exceptions reported ([`Layout::past_friction`],
+    /// exceptions reported ([`Layout::past_friction`], [`Layout::unbalanced`],
     /// [`BelievableReport::unsettled`]); thick piles (tiles and dice) still
     /// leave items out of equilibrium (README, "What mode believable does
     /// not do yet"). Costs 10–200× mode `seed` (BENCHMARKS.md).
