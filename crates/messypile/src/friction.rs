@@ -93,21 +93,11 @@ pub struct FrictionCertificate {
     pub past_friction: Vec<usize>,
     /// Items not balanced even with [`UNLIMITED_FRICTION`].
     pub unbalanced: Vec<usize>,
-    /// Per item, its largest residual at μ (see [`CERTIFIED_IMBALANCE`]);
-    /// `f64::INFINITY` for an item whose LP failed.
+    /// Per item: for a listed one, the largest residual of its own LP at μ
+    /// (see [`CERTIFIED_IMBALANCE`]; `f64::INFINITY` when that LP failed);
+    /// 0 for the others, which are balanced.
     pub imbalance: Vec<f64>,
 }
-
-/// Cost of departing from the pile LP's force on a table contact, relative
-/// to one on an item (dimensionless): a departure on the table hands
-/// nothing down, one on an item changes the loads of the items below it,
-/// and down a chain of leaning cards (a ribbon fan of 200) those changes
-/// added up to 1.5 % of the whole chain's weight on its first card.
-/// Measured against a cost of 1 (the report's seeds): fans of 200 (12
-/// piles) 22 → 20 items listed unbalanced, thick piles of 52 95 → 94,
-/// mixed piles of 100 19 → 18; the items out with those listed past
-/// friction held 110 → 109 on thick 52, the same elsewhere.
-pub const TABLE_DEVIATION_COST: f64 = 1e-3;
 
 /// Most items a repair re-balances together (module doc).
 pub const REPAIR_ITEMS: usize = 6;
@@ -373,8 +363,22 @@ impl Pile<'_> {
             .collect();
         let npoints: usize = free.iter().map(|&k| self.points[k].len()).sum();
         let ngen = PYRAMID_SIDES * npoints;
-        let pref_rows = preference.map_or(0, |p| 6 * p.len());
-        let rows = 6 * set.len() + pref_rows;
+        // Preference rows only where a departure from the pile LP's force
+        // is handed down: on a contact with an item below, for a member
+        // above. (A departure on the table hands nothing down; a contact
+        // pushed by a reported item above has no LP force of the member's.)
+        let mut slots = 0;
+        let slot: Vec<Option<usize>> = free
+            .iter()
+            .map(|&k| {
+                let c = &self.contacts[k];
+                (preference.is_some() && c.a.is_some() && local(c.b).is_some()).then(|| {
+                    slots += 1;
+                    slots - 1
+                })
+            })
+            .collect();
+        let rows = 6 * set.len() + 6 * slots;
         let cols = ngen + 2 * rows;
         let mut a = vec![0.0; rows * cols];
         let mut rhs = vec![0.0; rows];
@@ -395,8 +399,8 @@ impl Pile<'_> {
                         let v = [f.x * sf, f.y * sf, f.z * sf, tq.x * st, tq.y * st, tq.z * st];
                         for (r, &e) in v.iter().enumerate() {
                             a[(6 * x + r) * cols + col] = e;
-                            if sign > 0.0 && pref_rows > 0 {
-                                a[(6 * set.len() + 6 * s + r) * cols + col] = e;
+                            if let (true, Some(q)) = (sign > 0.0, slot[s]) {
+                                a[(6 * set.len() + 6 * q + r) * cols + col] = e;
                             }
                         }
                     }
@@ -409,9 +413,10 @@ impl Pile<'_> {
             rhs[6 * x..6 * x + 6].copy_from_slice(&[f.x * sf, f.y * sf, f.z * sf, m.x * st, m.y * st, m.z * st]);
         }
         if let Some(pref) = preference {
-            for (s, &(f, m)) in pref.iter().enumerate() {
-                let (sf, st) = local(self.contacts[free[s]].b).map_or((1.0, 1.0), |x| scale[x]);
-                let r = 6 * set.len() + 6 * s;
+            for ((&(f, m), q), &k) in pref.iter().zip(&slot).zip(free) {
+                let (Some(q), Some(x)) = (*q, local(self.contacts[k].b)) else { continue };
+                let (sf, st) = scale[x];
+                let r = 6 * set.len() + 6 * q;
                 rhs[r..r + 6].copy_from_slice(&[f.x * sf, f.y * sf, f.z * sf, m.x * st, m.y * st, m.z * st]);
             }
         }
@@ -426,15 +431,8 @@ impl Pile<'_> {
             a[r * cols + plus] = 1.0;
             a[r * cols + minus] = -1.0;
             let objective = usize::from(r >= 6 * set.len());
-            // Departing from the LP's forces on the table hands nothing
-            // down; on an item it changes that item's loads.
-            let weight = if objective == 1 && self.contacts[free[(r - 6 * set.len()) / 6]].a.is_none() {
-                TABLE_DEVIATION_COST
-            } else {
-                1.0
-            };
-            costs[objective][plus] = weight;
-            costs[objective][minus] = weight;
+            costs[objective][plus] = 1.0;
+            costs[objective][minus] = 1.0;
             if rhs[r] < 0.0 {
                 rhs[r] = -rhs[r];
                 for x in &mut a[r * cols..(r + 1) * cols] {
