@@ -248,6 +248,14 @@ fn rests_on_the_table_alone(supports: &[usize], loaded_by: &[usize], cs: &[Conta
     side(Orientation::Clockwise) || side(Orientation::CounterClockwise)
 }
 
+/// A force and a torque as the six balance rows take them: the force in
+/// units of the item's weight (`sf` = 1 / weight), the torque in units of
+/// its weight times its half-diagonal (`st`), as the equilibrium check
+/// scales them.
+fn scaled(f: Vec3, m: Vec3, (sf, st): (f64, f64)) -> [f64; 6] {
+    [f.x * sf, f.y * sf, f.z * sf, m.x * st, m.y * st, m.z * st]
+}
+
 /// The pile's contacts, for the balance LPs.
 struct Pile<'a> {
     items: &'a [Item],
@@ -393,10 +401,9 @@ impl Pile<'_> {
                     // +g on the upper item, −g on the lower.
                     for (item, sign) in [(Some(c.b), 1.0), (c.a, -1.0)] {
                         let Some(x) = item.and_then(local) else { continue };
-                        let (sf, st) = scale[x];
                         let f = g * sign;
                         let tq = (p - self.boxes[set[x]].center).cross(f);
-                        let v = [f.x * sf, f.y * sf, f.z * sf, tq.x * st, tq.y * st, tq.z * st];
+                        let v = scaled(f, tq, scale[x]);
                         for (r, &e) in v.iter().enumerate() {
                             a[(6 * x + r) * cols + col] = e;
                             if let (true, Some(q)) = (sign > 0.0, slot[s]) {
@@ -409,15 +416,13 @@ impl Pile<'_> {
             }
         }
         for (x, &(f, m)) in target.iter().enumerate() {
-            let (sf, st) = scale[x];
-            rhs[6 * x..6 * x + 6].copy_from_slice(&[f.x * sf, f.y * sf, f.z * sf, m.x * st, m.y * st, m.z * st]);
+            rhs[6 * x..6 * x + 6].copy_from_slice(&scaled(f, m, scale[x]));
         }
         if let Some(pref) = preference {
             for ((&(f, m), q), &k) in pref.iter().zip(&slot).zip(free) {
                 let (Some(q), Some(x)) = (*q, local(self.contacts[k].b)) else { continue };
-                let (sf, st) = scale[x];
                 let r = 6 * set.len() + 6 * q;
-                rhs[r..r + 6].copy_from_slice(&[f.x * sf, f.y * sf, f.z * sf, m.x * st, m.y * st, m.z * st]);
+                rhs[r..r + 6].copy_from_slice(&scaled(f, m, scale[x]));
             }
         }
         // A ± pair of slack columns per row: imbalance on the balance rows
@@ -472,9 +477,10 @@ impl Pile<'_> {
             }
             forces.push(per_point);
         }
-        let residual = sum.iter().zip(&scale).fold(0.0, |acc: f64, (&(df, dm), &(sf, st))| {
-            [df.x * sf, df.y * sf, df.z * sf, dm.x * st, dm.y * st, dm.z * st].iter().fold(acc, |a, v| a.max(v.abs()))
-        });
+        let residual = sum
+            .iter()
+            .zip(&scale)
+            .fold(0.0, |acc: f64, (&(df, dm), &sc)| scaled(df, dm, sc).iter().fold(acc, |a, v| a.max(v.abs())));
         Some(Balanced { forces, residual })
     }
 }
