@@ -260,10 +260,14 @@ function clearOverlay(): void {
 
 function drawOverlay(): void {
   clearOverlay();
-  // Penetrations in red (mode seed makes them on thick pieces).
+  // Penetrations in red (mode seed makes them on thick pieces); with the
+  // debug overlay, items past friction in amber and those the layout
+  // failed to rest (unbalanced) in violet.
   pile.forEach((p, i) => {
     const bad = (lastCheck?.items[i]?.penetration ?? 0) > 1e-6;
-    for (const m of p.body.material as THREE.MeshStandardMaterial[]) m.emissive.set(bad ? '#b00000' : '#000000');
+    const detail = debugBox.checked ? last?.items[i] : undefined;
+    const tint = bad ? '#b00000' : detail?.unbalanced ? '#6a00a0' : detail?.pastFriction ? '#a06000' : '#000000';
+    for (const m of p.body.material as THREE.MeshStandardMaterial[]) m.emissive.set(tint);
   });
   if (!debugBox.checked || last === null) return;
   const dot = (at: Vec3Tuple, r: number, mat: THREE.Material): void => {
