@@ -70,6 +70,11 @@ pub const PYRAMID_SIDES: usize = 8;
 /// 89.94°): an item not balanced with it is not held by friction at all.
 pub const UNLIMITED_FRICTION: f64 = 1000.0;
 
+/// The largest friction coefficient the certificate takes; a larger μ
+/// (or an infinite one) counts as this (a friction angle within 1e-6 rad
+/// of 90°).
+pub const MAX_FRICTION: f64 = 1e6;
+
 /// An item whose largest residual (forces in units of its weight, torques in
 /// units of its weight times its half-diagonal, as the equilibrium check
 /// scales them) is at most this is balanced (dimensionless). The LP's
@@ -131,7 +136,9 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
     let n = items.len().min(poses.len());
     let b = boxes(&items[..n], &poses[..n]);
     let cs = contacts(&b, CONTACT_TOLERANCE_M);
-    let mu = if mu >= 0.0 { mu } else { 0.0 };
+    // NaN or negative: no friction; past `MAX_FRICTION`, that (so that
+    // `1 + μ²` stays finite and the pyramid's edges unit vectors).
+    let mu = if mu >= 0.0 { mu.min(MAX_FRICTION) } else { 0.0 };
     let mut supports: Vec<Vec<usize>> = vec![Vec::new(); n];
     let mut loaded_by: Vec<Vec<usize>> = vec![Vec::new(); n];
     for (k, c) in cs.iter().enumerate() {
@@ -213,6 +220,7 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
         out.imbalance[i] = alone.as_ref().map_or(f64::INFINITY, |r| r.residual);
         reported[i] = true;
         let big = UNLIMITED_FRICTION.max(mu);
+        debug_assert!(big <= MAX_FRICTION);
         let stands = |set: &[usize]| {
             let free = ctx.free_contacts(i, set, &reported);
             ctx.balance(set, &free, &chosen, big, None).is_some_and(|r| r.residual <= CERTIFIED_IMBALANCE)
@@ -554,6 +562,23 @@ mod tests {
         let c = tile_on_slope(20.0);
         assert!(!c.past_friction.contains(&1) && !c.unbalanced.contains(&1), "{c:?}");
         assert!(c.imbalance[1] <= CERTIFIED_IMBALANCE, "{c:?}");
+    }
+
+    #[test]
+    fn an_absurd_friction_coefficient_is_no_friction_or_the_largest() {
+        // NaN and negative μ count as none: the tile on a 35° slope would
+        // slide (past friction); an infinite μ counts as MAX_FRICTION: it
+        // stands.
+        let items = [item("slab", Box3::from_size(0.3, 0.02, 0.3)), item("tile", Box3::from_size(0.04, 0.01, 0.04))];
+        let slab = tilted(Vec3::new(0.0, 0.5, 0.0), 35.0);
+        let poses = [slab, tilted(slab.position + slab.up() * 0.015, 35.0)];
+        for mu in [f64::NAN, -1.0] {
+            let c = certify(&items, &poses, &[], mu);
+            assert!(c.past_friction.contains(&1), "μ {mu}: {c:?}");
+        }
+        let c = certify(&items, &poses, &[], f64::INFINITY);
+        assert!(!c.past_friction.contains(&1) && !c.unbalanced.contains(&1), "{c:?}");
+        assert!(c.imbalance.iter().all(|v| !v.is_nan()), "{c:?}");
     }
 
     #[test]
