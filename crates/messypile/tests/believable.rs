@@ -135,6 +135,24 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// The friction certificate is sound against the exact check on random
+    /// piles of every family: with the items the layout lists (past
+    /// friction and unbalanced) held, every other item stands.
+    #[test]
+    fn friction_certificate_is_sound_on_random_piles(f in family(), n in 2usize..16, seed in 0u64..1_000_000) {
+        let items = f.generate(n, seed);
+        let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+        let poses: Vec<Pose3> = out.poses().collect();
+        let mut listed = out.past_friction.clone();
+        listed.extend(&out.unbalanced);
+        let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &listed);
+        prop_assert!(e.not_in_equilibrium.is_empty(), "{} {} seed {}: out {:?}, listed {:?}", f.name(), n, seed, e.not_in_equilibrium, listed);
+    }
+}
+
 /// FNV-1a over the bits of every pose of a fixed corpus, and its friction
 /// lists ([`messypile::Layout::past_friction`], `unbalanced`): the layouts are
 /// bit-identical run to run (and, being plain IEEE arithmetic with `libm`,
