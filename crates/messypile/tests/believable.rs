@@ -133,10 +133,6 @@ proptest! {
             prop_assert!(p.is_finite() && p.rotation.unit_error().abs() < 1e-12);
         }
     }
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
     /// The friction certificate is sound against the exact check on random
     /// piles of every family: with the items the layout lists (past
