@@ -158,7 +158,7 @@ pub fn solve_lex(
         if pivots >= max_pivots {
             return Err(DenseLpError::PivotLimit);
         }
-        pivot(&mut t, m, w, r, e);
+        pivot(&mut t, w, r, e);
         basis[r] = e;
         pivots += 1;
         // A step that lowers neither objective by more than rounding.
@@ -250,7 +250,7 @@ fn solve_basis(a: &[f64], b: &[f64], n: usize, basis: &[usize]) -> Option<Vec<f6
 }
 
 /// Pivots the tableau on row `r`, column `e`.
-fn pivot(t: &mut [f64], m: usize, w: usize, r: usize, e: usize) {
+fn pivot(t: &mut [f64], w: usize, r: usize, e: usize) {
     let inv = 1.0 / t[r * w + e];
     for j in 0..w {
         t[r * w + j] *= inv;
@@ -267,7 +267,6 @@ fn pivot(t: &mut [f64], m: usize, w: usize, r: usize, e: usize) {
             other[e] = 0.0;
         }
     }
-    let _ = m;
 }
 
 #[cfg(test)]

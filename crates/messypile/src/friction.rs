@@ -172,7 +172,7 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
         }
         // The pile LP's force on each support, as a resultant and its torque
         // about the item's centre.
-        let pref: Vec<(Vec3, Vec3)> = supports[i]
+        let mut pref: Vec<(Vec3, Vec3)> = supports[i]
             .iter()
             .map(|&k| {
                 let mut acc = (Vec3::ZERO, Vec3::ZERO);
@@ -185,7 +185,6 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
             })
             .collect();
         let own = ctx.free_contacts(i, &[i], &reported);
-        let mut pref = pref;
         pref.resize(own.len(), (Vec3::ZERO, Vec3::ZERO));
         // On the table alone, what it hands down is nothing: no preference.
         let on_table = own.iter().all(|&k| cs[k].a.is_none());
@@ -399,13 +398,18 @@ impl Pile<'_> {
         let mut a = vec![0.0; rows * cols];
         let mut rhs = vec![0.0; rows];
         let norm = 1.0 / (1.0 + mu * mu).sqrt();
+        // Each column's edge direction `n + μ t` (its unit force times
+        // 1 / norm), kept to turn the LP's answer into forces.
+        let mut gens = Vec::with_capacity(ngen);
         let mut col = 0;
         for (s, &k) in free.iter().enumerate() {
             let c = &self.contacts[k];
             let (t1, t2) = tangents(c.normal);
             for &p in &self.points[k] {
                 for &(cos, sin) in &EDGES {
-                    let g = (c.normal + (t1 * cos + t2 * sin) * mu) * norm;
+                    let edge = c.normal + (t1 * cos + t2 * sin) * mu;
+                    gens.push(edge);
+                    let g = edge * norm;
                     // +g on the upper item, −g on the lower.
                     for (item, sign) in [(Some(c.b), 1.0), (c.a, -1.0)] {
                         let Some(x) = item.and_then(local) else { continue };
@@ -464,14 +468,13 @@ impl Pile<'_> {
         let mut col = 0;
         for &k in free {
             let c = &self.contacts[k];
-            let (t1, t2) = tangents(c.normal);
             let mut per_point = Vec::with_capacity(self.points[k].len());
             for &p in &self.points[k] {
                 let mut f = Vec3::ZERO;
-                for &(cos, sin) in &EDGES {
+                for _ in &EDGES {
                     let alpha = sol.x[col];
                     if alpha > 0.0 {
-                        f += (c.normal + (t1 * cos + t2 * sin) * mu) * (norm * alpha);
+                        f += gens[col] * (norm * alpha);
                     }
                     col += 1;
                 }
