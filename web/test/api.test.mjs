@@ -222,20 +222,22 @@ test('mode believable reports the items not yet at rest (thick pile, seed 1)', (
   // small LPs rounded this pile's path another way, 18 until session 9's
   // restoration of every candidate let this pile converge in 12 rounds,
   // 3 since a stop with held items reopens their trust regions and runs
-  // the pile to its round bound, 2 since session 15's side contacts); the
-  // module must say the same.
+  // the pile to its round bound, 2 since session 15's side contacts, 5
+  // since session 20's feature rows in piles with thick items); the module
+  // must say the same.
   const items = mp.scene('thick', 52, 1);
   const out = mp.layoutPile(items, { mode: 'believable' });
-  assert.equal(out.report.unsettled, 2);
+  assert.equal(out.report.unsettled, 5);
   assert.equal(out.report.restarted, false);
 });
 
 test('mode believable says when it ran once more from where its exact passes left it', () => {
-  // The report's thick pile k = 20 of 52 (seed 21 × 0x9E3779B9 + 52): its
+  // The report's thick pile k = 4 of 52 (seed 5 × 0x9E3779B9 + 52): its
   // first run ends with items the exact passes move; natively
   // `BelievableReport::restarted` (tests/believable.rs; k = 3 until
-  // session 15's side contacts, since which its first run suffices).
-  const items = mp.scene('thick', 52, 21 * 0x9e3779b9 + 52);
+  // session 15's side contacts, since which its first run suffices; k = 20
+  // until session 20's feature rows).
+  const items = mp.scene('thick', 52, 5 * 0x9e3779b9 + 52);
   const out = mp.layoutPile(items, { mode: 'believable' });
   assert.equal(out.report.restarted, true);
   assert.ok(out.report.maxSettle < 1e-6 && out.report.maxLift < 1e-6);

@@ -23,8 +23,8 @@
 //! * **bounds**: a trust region on each slope.
 //!
 //! Heights of tilted faces are nonlinear in `θ`; each row is linearised at
-//! the current poses (central differences, step [`SLOPE_STEP`]; in a pile
-//! of cards as the gap of the contact's feature — a corner over a face, or
+//! the current poses (central differences, step [`SLOPE_STEP`]; between
+//! two faces as the gap of the contact's feature — a corner over a face, or
 //! two edges crossing — whose material points move with the poses, where
 //! the gap at a fixed table point is wrong to first order: `pair_linear`,
 //! Rows between cards below) and the
@@ -271,7 +271,8 @@
 //! restarts, nor any pile of the determinism corpus.
 //!
 //! **Rows between cards.** In a pile of cards alone (every item thin,
-//! [`THIN_ITEM_RATIO`]) a row of the plane phase is the gap of the
+//! [`THIN_ITEM_RATIO`]; since session 20 in every pile, below) a row of
+//! the plane phase is the gap of the
 //! contact's feature (`pair_linear`): a corner of one face over the other
 //! face, or an edge of one crossing an edge of the other, whose material
 //! points move with the poses. The gap at a fixed table point is exact
@@ -325,9 +326,25 @@
 //! with an item held, mixed 100 170, mixed 200 297, thick 52 275, thick
 //! 100 (10 piles) 222 → 179, at about twice the rounds (mixed 200 887 →
 //! 1 626, thick 52 1 312 → 2 444; the report's medians at 200: mixed 1.58
-//! → 3.24 s, thick 3.48 → 6.17 s). Neither is kept. Not kept either:
-//! feature rows for every pair (thick items too: thick 52 348, thick 100
-//! 295) and in the polish (mixed piles of 52, seed 1, 7 → 40 rounds);
+//! → 3.24 s, thick 3.48 → 6.17 s). Neither was kept, nor then feature
+//! rows for every pair (thick items too: thick 52 348, thick 100 295).
+//! Since session 20 every pile's first run has feature rows for every
+//! pair, thick items' included (the second run stays for piles of cards
+//! alone): with restoration, side contacts and the friction certificate in
+//! place, the fixed point's first-order error is what stalls a thick pile.
+//! The report's thick pile of 10, k = 22: a die tilted 8°, under a card
+//! tilted 15°; the die's top edge moves sideways as it tips (16 mm × its
+//! slope step), so where the LP raised the die 43 µm, restoration lifted
+//! the card and the four items on it 32 µm each, every such step was
+//! rejected, and trust regions of 10⁻⁶ ended with two dice held by their
+//! bounds (3 items out; with feature rows 2). Measured on the report's
+//! seeds (42 piles, 34 at 200; items out of equilibrium with those
+//! reported past friction held), fixed points → feature rows: thick 10
+//! 11 → 10, thick 52 95 → 85, thick 100 322 → 237, thick 200 523 → 406,
+//! mixed 52 0 → 0, mixed 100 8 → 9, mixed 200 26 → 25. Items a bound holds
+//! at the end: thick 52 97 → 248, thick 100 563 → 652 (more piles end with
+//! one, fewer of their items out), mixed 200 121 → 69. Not kept: feature
+//! rows in the polish (mixed piles of 52, seed 1, 7 → 40 rounds);
 //! polishing a pile whose held items are frozen (fans of 100 74, thick 52
 //! 320, deals of 200 19); starting the second run from the first's state
 //! (as [`layout_believable_from`] would), not from scratch: as many
@@ -702,7 +719,8 @@ fn feature_gap(
 /// Why, and what it measured: module doc, Rows between cards. As a force,
 /// the fixed-point row also acts along the wrong face's normal (the upper
 /// face's, where a corner on a face is pushed along that face's normal).
-/// Used in the plane phase of piles of thin items alone.
+/// Used in the plane phase of every layout's first run (the second run a
+/// pile of cards may take keeps the fixed points: module doc).
 fn pair_linear(
     fi: &Face,
     gj: &Face,
@@ -1122,10 +1140,10 @@ fn build_rows(
                 // one item horizontally and not the other.
                 let (hf, gf) = fi.linear(&items[i], th[i], v, vertical, &fs[i].poses);
                 let (hg, gg) = gj.linear(item, th[j], v, vertical, &fs[j].poses);
-                // Between two thin items in the plane phase, the contact's
-                // feature (`pair_linear`; the polish wants vertical forces
-                // there, module doc); its gap at the current poses is the
-                // fixed point's, to rounding.
+                // In the plane phase, the contact's feature (`pair_linear`;
+                // the polish wants vertical forces there, module doc); its
+                // gap at the current poses is the fixed point's, to
+                // rounding.
                 let gradients = if features { pair_linear(fi, gj, v, &fs[i].world, &fs[j].world) } else { None };
                 let (g_up, g_down) = gradients.unwrap_or((gg, gf.map(|x| -x)));
                 rows.push(PileRow { up: j, down: Some(i), g_up, g_down, rhs: hf - hg });
@@ -1579,15 +1597,16 @@ pub fn layout_believable_from(
     config: &Config,
     start: Option<&PileState>,
 ) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
-    // Feature rows only where they were measured to help: piles of cards
-    // alone (module doc, Rows between cards).
-    let cards = items.iter().all(is_thin);
-    let first = run(items, config, start, true, if cards { RowModel::Features } else { RowModel::FixedPoints });
+    // Feature rows in every pile (module doc, Rows between cards; since
+    // session 20 in piles with thick items too).
+    let first = run(items, config, start, true, RowModel::Features);
     // A pile of cards whose layout ends with an item held by its trust
     // bound is run again with the rows at fixed table points (module doc,
     // Rows between cards); not one whose last LP was not solved (its
     // multipliers are no forces, and a starved budget would only be spent
-    // twice).
+    // twice). Not a pile with thick items: there the second run was
+    // measured to cost twice the rounds for nothing.
+    let cards = items.iter().all(is_thin);
     if !cards || first.report.unsettled == 0 || !first.report.optimal {
         return (first.poses, first.forces, first.report, first.state);
     }
@@ -1603,7 +1622,7 @@ pub fn layout_believable_from(
     (kept.poses, kept.forces, kept.report, kept.state)
 }
 
-/// How the plane phase linearises the rows between two cards (thin items).
+/// How the plane phase linearises the rows between two items' faces.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum RowModel {
     /// The gap of the contact's feature (`pair_linear`).

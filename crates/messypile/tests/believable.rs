@@ -194,6 +194,9 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+// Session 20: every pile's first run has feature rows (`pair_linear`),
+// thick items' included; piles with tiles, tokens or dice only (was
+// 0x1f05_18ec_3787_38a9).
 // Session 19: the hash takes in the friction lists too (the poses are
 // the same bits as session 18's 0xe11a_da37_d030_722e).
 // Session 17: the polish ends when its step moves no point by more than
@@ -218,7 +221,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0x1f05_18ec_3787_38a9;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x060a_c115_7fbb_a274;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -614,6 +617,25 @@ fn mixed_52_report_pile_14_rests_a_tarot_card_on_a_token_in_balance() {
 }
 
 #[test]
+fn thick_10_report_pile_22_follows_a_dies_top_edge_as_it_tips() {
+    // `messypile report`'s thick pile of 10 with k = 22: die 4, tilted 8°,
+    // under card 5, tilted 15°. The die's top edge moves sideways as it
+    // tips, so the card's gap over it changes to first order, which rows
+    // at fixed table points miss: where the LP raised the die 43 µm,
+    // restoration lifted the card and the four items on it 32 µm each, the
+    // steps were rejected, and the SLP ran to its round bound with dice 7
+    // and 8 held by trust regions of 1e-6; dice 7, 8 and tile 9 out of
+    // equilibrium. With rows that follow the contact's feature (the die's
+    // corner, the edges' crossing) it converges; die 8 and card 2 are out.
+    let (report, not_past) = report_pile(Family::Thick, 10, 22);
+    assert!(report.converged, "{report:?}");
+    for i in [7, 9] {
+        assert!(!not_past.contains(&i), "item {i} out of equilibrium: {not_past:?}");
+    }
+    assert!(not_past.len() <= 2, "out of equilibrium, not past friction: {not_past:?}");
+}
+
+#[test]
 fn thick_52_report_pile_18_polish_leaves_nothing_for_the_exact_pass() {
     // `messypile report`'s thick pile of 52 with k = 18: the polish accepts
     // every solved round, and before its candidates were restored (lifted
@@ -638,13 +660,14 @@ fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
     // first run leaves nothing for the exact passes (its largest settle
     // 0.4 µm) and needs no second: 14 items out, not past friction (the
     // sum over the report's 42 thick piles of 52 fell, 225 → 217; this pile
-    // rose).
+    // rose); since session 20's feature rows, 1.
     let (report, not_past) = report_thick_52(3);
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
     assert!(not_past.len() <= 16, "out of equilibrium, not past friction: {not_past:?}");
-    // The restart itself, on a pile that still takes it (k = 20: 52 rounds
-    // over both runs, 5 items out and not past friction).
-    let (report, not_past) = report_thick_52(20);
+    // The restart itself, on a pile that still takes it (k = 4: 27 rounds
+    // over both runs, 1 item out and not past friction; until session 20,
+    // k = 20, which no longer restarts).
+    let (report, not_past) = report_thick_52(4);
     assert!(report.restarted, "{report:?}");
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
     assert!(not_past.len() <= 8, "out of equilibrium, not past friction: {not_past:?}");
