@@ -232,12 +232,12 @@ test('mode believable reports the items not yet at rest (thick pile, seed 1)', (
 });
 
 test('mode believable says when it ran once more from where its exact passes left it', () => {
-  // The report's thick pile k = 4 of 52 (seed 5 × 0x9E3779B9 + 52): its
+  // The report's thick pile k = 29 of 52 (seed 30 × 0x9E3779B9 + 52): its
   // first run ends with items the exact passes move; natively
   // `BelievableReport::restarted` (tests/believable.rs; k = 3 until
   // session 15's side contacts, since which its first run suffices; k = 20
-  // until session 20's feature rows).
-  const items = mp.scene('thick', 52, 5 * 0x9e3779b9 + 52);
+  // until session 20's feature rows and rest alone).
+  const items = mp.scene('thick', 52, 30 * 0x9e3779b9 + 52);
   const out = mp.layoutPile(items, { mode: 'believable' });
   assert.equal(out.report.restarted, true);
   assert.ok(out.report.maxSettle < 1e-6 && out.report.maxLift < 1e-6);

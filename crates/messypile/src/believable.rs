@@ -256,6 +256,30 @@
 //! (11 piles changed, 10 of them for the better); thick 100 (10 piles),
 //! mixed 52 and 100, deals of 52 and 200, fans of 52 and 200 unchanged.
 //!
+//! **Held items at rest alone.** What a bound still holds when the SLP
+//! ends is, most often, an item near the top of its pile, still tipping:
+//! over the report's thick piles of 52 (42 piles, session 20), 57 of the
+//! 85 items out of equilibrium (with those reported past friction held)
+//! have no item on them, and nearly all of them one support. Each such
+//! item that nothing later touches is then brought to rest alone, every
+//! other item fixed (`rest_alone`): its own SLP, whose LP has three
+//! variables and whose steps are judged by its own height, so no other
+//! item's rejected step shrinks its trust region. Its rows and forces
+//! replace its own in the state returned. (Not in a polished state, whose
+//! forces are vertical; the loads it hands to the items below change, and
+//! the friction certificate judges those.) The report's thick pile of 10,
+//! k = 1: die 7, tilted 72°, held on card 2's edge, came to lean on tile 6
+//! too, and card 9, held, on die 7; 3 items out, now none (die 7 past
+//! friction). Measured on the report's seeds (42 piles, 34 at 200), items
+//! out of equilibrium with those reported past friction held, before →
+//! after: thick 10 10 → 5, thick 52 85 → 68, thick 100 237 → 183, thick
+//! 200 406 → 282, mixed 52 0 → 0, mixed 100 9 → 9, mixed 200 25 → 25,
+//! deals of 200 2 → 2, fans of 200 0 → 0 (the card piles' held cards
+//! stand either way). What it does not fix: a die
+//! tipping onto its side (its slopes grow without bound toward 90°, which
+//! a bottom plane cannot reach: dice at 83–88° held on one edge), and held
+//! items that carry others.
+//!
 //! **Restart.** What restoration does not fix leaves the SLP's state away
 //! from the pile the exact passes return: an item the exact pass must lift,
 //! or one hanging over what its LP said held it, which the settling pass
@@ -511,9 +535,11 @@ pub struct BelievableReport {
     pub max_settle: f64,
     /// Items that the returned round's LP held up partly by a trust-region
     /// bound on their slopes rather than by contacts (a bound's multiplier
-    /// above 10⁻⁹ of the item's weight): the SLP stopped before they came
-    /// to rest, so they are not in static equilibrium even in its model
-    /// (0 when every item is held by contacts alone).
+    /// above 10⁻⁹ of the item's weight; for an item brought to rest alone,
+    /// module doc, Held items at rest alone, its own last LP): the SLP
+    /// stopped before they came to rest, so they are not in static
+    /// equilibrium even in its model (0 when every item is held by
+    /// contacts alone).
     pub unsettled: u32,
     /// Whether the layout was run once more from where the exact passes
     /// left its first SLP (a lift or a settle past
@@ -1051,6 +1077,20 @@ fn build_rows(
     rows: &mut Vec<PileRow>,
     kinds: &mut Vec<RowKind>,
 ) {
+    build_rows_of(items, th, trust, (vertical, features), None, rows, kinds);
+}
+
+/// [`build_rows`], of item `only`'s rows alone when it is given (the
+/// items below it fixed: `RestItem`'s single-item rounds).
+fn build_rows_of(
+    items: &[Item],
+    th: &[Theta],
+    trust: &[f64],
+    (vertical, features): (bool, bool),
+    only: Option<usize>,
+    rows: &mut Vec<PileRow>,
+    kinds: &mut Vec<RowKind>,
+) {
     rows.clear();
     kinds.clear();
     // Feature rows (plane phase of a pile of cards, module doc) read every
@@ -1085,6 +1125,11 @@ fn build_rows(
     let mut next: Vec<ConvexPolygon> = Vec::new();
     let mut next_bounds: Vec<Bounds2> = Vec::new();
     for (j, item) in items.iter().enumerate() {
+        if only.is_some_and(|o| o != j) {
+            // (The height bound below grows along the order.)
+            reach_sum += HEIGHT_STEP_SIZES * item.bbox.size().length();
+            continue;
+        }
         // Table: every bottom corner above y = 0.
         for (c, h, g) in bottom_corners_linear(item, &fs[j].poses) {
             rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs: -h });
@@ -1990,6 +2035,12 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     if best.0.is_finite() {
         (_, th, forces, rows, kinds) = best;
     }
+    // Items a bound still holds, with nothing on them: each to rest alone
+    // (module doc, Held items at rest alone). Not in a polished state,
+    // whose forces are vertical where the single item's LP's are not.
+    if !best_vertical {
+        rest_alone(items, &mut th, &mut rows, &mut kinds, &mut forces, features);
+    }
     let state_of = |th: &[Theta], forces: &[(usize, f64)], rows: &[PileRow], kinds: &[RowKind]| PileState {
         items: items.to_vec(),
         th: th.to_vec(),
@@ -2551,6 +2602,138 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool, along_normal: 
         max_lift = max_lift.max(total);
     }
     max_lift
+}
+
+/// Rounds of each item's SLP in `rest_alone` (module doc, Held items at
+/// rest alone).
+pub const REST_ALONE_ROUNDS: u32 = 32;
+
+/// The items the pile's SLP left held by a trust bound (module doc, Held
+/// items at rest alone) and that nothing later touches (within the contact
+/// tolerance, [`crate::check::CONTACT_TOLERANCE_M`]), each brought to rest
+/// alone, in placement order, every other item fixed: an SLP of its own
+/// three parameters, whose rows are the pile's for it alone
+/// ([`build_rows_of`]) and whose LP is [`crate::simplex::solve_lp3`]. A
+/// candidate is lifted straight up clear of the table and the items below
+/// (as restoration lifts), then lowered straight down onto the first thing
+/// it meets, and taken if it lowers the item's centre of mass without
+/// touching a later item; otherwise the trust region shrinks fourfold. The
+/// item's rows and forces then replace its own in `rows`, `kinds` and
+/// `forces`: those of its LP at the pose it ends in, with the closing
+/// rounds' trust region ([`CLOSING_TRUST_REGION`]).
+fn rest_alone(
+    items: &[Item],
+    th: &mut [Theta],
+    rows: &mut Vec<PileRow>,
+    kinds: &mut Vec<RowKind>,
+    forces: &mut Vec<(usize, f64)>,
+    features: bool,
+) {
+    let n = items.len();
+    let mut held: Vec<usize> = held_items(items, rows, kinds, forces).collect();
+    if held.is_empty() {
+        return;
+    }
+    held.sort_unstable();
+    held.dedup();
+    let mut boxes: Vec<Obb> = items.iter().zip(th.iter()).map(|(it, &t)| Obb::new(it, pose_of(it, t))).collect();
+    let mut aabbs: Vec<(Vec3, Vec3)> = boxes.iter().map(Obb::aabb).collect();
+    let mut trust = vec![0.0; n];
+    let (mut jr, mut jk) = (Vec::new(), Vec::new());
+    let mut near: Vec<usize> = Vec::new();
+    // Whether box `bj` (item j's) comes within `tol` of a later item.
+    let touches_later = |boxes: &[Obb], aabbs: &[(Vec3, Vec3)], j: usize, bj: &Obb, tol: f64| {
+        let (lo_j, hi_j) = bj.aabb();
+        (j + 1..n).any(|l| {
+            let (lo, hi) = aabbs[l];
+            let apart = lo.x > hi_j.x + tol
+                || lo_j.x > hi.x + tol
+                || lo.y > hi_j.y + tol
+                || lo_j.y > hi.y + tol
+                || lo.z > hi_j.z + tol
+                || lo_j.z > hi.z + tol;
+            !apart && separation(bj, &boxes[l]).0 <= tol
+        })
+    };
+    let lp_of = |jr: &[PileRow], j: usize, t: Theta| {
+        let (_, g) = com_linear(&items[j], t);
+        let lp: Vec<crate::simplex::Row3> = jr.iter().map(|r| (r.g_up, r.rhs)).collect();
+        crate::simplex::solve_lp3(g.map(|x| x * items[j].mass), &lp)
+    };
+    for j in held {
+        if touches_later(&boxes, &aabbs, j, &boxes[j], crate::check::CONTACT_TOLERANCE_M) {
+            continue;
+        }
+        let height = |t: Theta| pose_of(&items[j], t).transform_point(items[j].bbox.center()).y;
+        let mut region = INITIAL_TRUST_REGION;
+        for _ in 0..REST_ALONE_ROUNDS {
+            trust[j] = region;
+            build_rows_of(items, th, &trust, (false, features), Some(j), &mut jr, &mut jk);
+            let Ok(sol) = lp_of(&jr, j, th[j]) else { break };
+            if sol.x.iter().all(|d| d.abs() < CONVERGED_STEP) {
+                break;
+            }
+            let mut cand = [th[j][0] + sol.x[0], th[j][1] + sol.x[1], th[j][2] + sol.x[2]];
+            // Up, clear of what lies below, as restoration lifts.
+            near.clear();
+            near.extend(0..j);
+            let mut clear = false;
+            let (old_box, old_aabb) = (boxes[j], aabbs[j]);
+            for _ in 0..LIFT_ROUNDS {
+                boxes[j] = Obb::new(&items[j], pose_of(&items[j], cand));
+                aabbs[j] = boxes[j].aabb();
+                match clearing_step(&boxes, &aabbs, j, &near, Vec3::Y) {
+                    Some(0.0) => {
+                        clear = true;
+                        break;
+                    }
+                    // A hair more than needed, as `lift_clear` lifts.
+                    Some(d) => cand[2] += d * (1.0 + 1e-9) + 1e-15,
+                    None => break,
+                }
+            }
+            if clear {
+                // Then down onto the first thing it meets (the LP's step
+                // can leave it hanging over its supports).
+                let mut drop = boxes[j].lowest().max(0.0);
+                for i in (0..n).filter(|&i| i != j) {
+                    if drop > SETTLE_TOLERANCE_M && overlap_xz(aabbs[i], aabbs[j]) {
+                        if let Some(t) = crate::check::drop_onto(&boxes[j], &boxes[i]) {
+                            drop = drop.min(t);
+                        }
+                    }
+                }
+                if drop > SETTLE_TOLERANCE_M {
+                    cand[2] -= drop;
+                    boxes[j] = Obb::new(&items[j], pose_of(&items[j], cand));
+                    aabbs[j] = boxes[j].aabb();
+                }
+            }
+            if clear && height(cand) < height(th[j]) && !touches_later(&boxes, &aabbs, j, &boxes[j], 0.0) {
+                th[j] = cand;
+                if (0..2).any(|k| sol.x[k].abs() >= 0.99 * region) {
+                    region = (region * 2.0).min(MAX_TRUST_REGION);
+                }
+            } else {
+                (boxes[j], aabbs[j]) = (old_box, old_aabb);
+                region *= 0.25;
+                if region < MIN_TRUST_REGION {
+                    break;
+                }
+            }
+        }
+        // Its rows and forces where it ended.
+        trust[j] = CLOSING_TRUST_REGION;
+        build_rows_of(items, th, &trust, (false, features), Some(j), &mut jr, &mut jk);
+        if let Ok(sol) = lp_of(&jr, j, th[j]) {
+            forces.retain(|&(id, _)| rows[id].up != j);
+            let base = rows.len();
+            rows.extend_from_slice(&jr);
+            kinds.extend_from_slice(&jk);
+            forces.extend(sol.basis.iter().zip(&sol.mu).map(|(&b, &mu)| (base + b, mu)));
+        }
+        trust[j] = 0.0;
+    }
 }
 
 /// Whether two axis-aligned bounds overlap or touch in the table plane.

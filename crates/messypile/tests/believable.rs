@@ -617,6 +617,24 @@ fn mixed_52_report_pile_14_rests_a_tarot_card_on_a_token_in_balance() {
 }
 
 #[test]
+fn thick_10_report_pile_1_brings_its_held_items_to_rest_alone() {
+    // `messypile report`'s thick pile of 10 with k = 1: the SLP ran to its
+    // round bound with die 7 (tilted 72°, on card 2's edge) and card 9
+    // held by their trust bounds, and dice 7, cards 6 and 9 out of
+    // equilibrium. Nothing rests on either, so each is brought to rest
+    // alone, every other item fixed (module doc, Held items at rest
+    // alone): die 7 comes to lean on tile 6 too, and nothing is out.
+    let items = Family::Thick.generate(10, 2 * 0x9E37_79B9 + 10);
+    assert!(items[6].id == "tile6" && items[7].id == "die7", "{:?}", items.iter().map(|i| &i.id).collect::<Vec<_>>());
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let on_tile = out.items[7].contacts.iter().filter(|c| c.below == Some(6) && c.force > 0.0).count();
+    assert!(on_tile > 0, "die 7's contacts: {:?}", out.items[7].contacts);
+    let (report, not_past) = report_pile(Family::Thick, 10, 1);
+    assert!(report.unsettled <= 1, "{report:?}");
+    assert!(not_past.is_empty(), "out of equilibrium, not past friction: {not_past:?}");
+}
+
+#[test]
 fn thick_10_report_pile_22_follows_a_dies_top_edge_as_it_tips() {
     // `messypile report`'s thick pile of 10 with k = 22: die 4, tilted 8°,
     // under card 5, tilted 15°. The die's top edge moves sideways as it
@@ -664,10 +682,10 @@ fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
     let (report, not_past) = report_thick_52(3);
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
     assert!(not_past.len() <= 16, "out of equilibrium, not past friction: {not_past:?}");
-    // The restart itself, on a pile that still takes it (k = 4: 27 rounds
+    // The restart itself, on a pile that still takes it (k = 29: 46 rounds
     // over both runs, 1 item out and not past friction; until session 20,
     // k = 20, which no longer restarts).
-    let (report, not_past) = report_thick_52(4);
+    let (report, not_past) = report_thick_52(29);
     assert!(report.restarted, "{report:?}");
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
     assert!(not_past.len() <= 8, "out of equilibrium, not past friction: {not_past:?}");
