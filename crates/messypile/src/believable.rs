@@ -269,16 +269,23 @@
 //! forces are vertical; the loads it hands to the items below change, and
 //! the friction certificate judges those.) The report's thick pile of 10,
 //! k = 1: die 7, tilted 72°, held on card 2's edge, came to lean on tile 6
-//! too, and card 9, held, on die 7; 3 items out, now none (die 7 past
-//! friction). Measured on the report's seeds (42 piles, 34 at 200), items
-//! out of equilibrium with those reported past friction held, before →
-//! after: thick 10 10 → 5, thick 52 85 → 68, thick 100 237 → 183, thick
-//! 200 406 → 282, mixed 52 0 → 0, mixed 100 9 → 9, mixed 200 25 → 25,
-//! deals of 200 2 → 2, fans of 200 0 → 0 (the card piles' held cards
-//! stand either way). What it does not fix: a die
-//! tipping onto its side (its slopes grow without bound toward 90°, which
-//! a bottom plane cannot reach: dice at 83–88° held on one edge), and held
-//! items that carry others.
+//! too, and the card of item 8, held, on die 7; 3 items out, now none
+//! (die 7 past friction). Measured on the report's seeds (42 piles, 34 at
+//! 200), items out of equilibrium with those reported past friction held,
+//! before → after: thick 10 10 → 5, thick 52 85 → 68, thick 100 237 →
+//! 183, thick 200 406 → 282, mixed 52 0 → 0, mixed 100 9 → 9, mixed 200
+//! 25 → 25, deals of 200 2 → 2, fans of 200 0 → 0 (the card piles' held
+//! cards stand either way). Without the drop onto what the candidate
+//! meets: thick 10 4, thick 52 74, thick 100 185 (the lifted candidates
+//! left items hanging, which the settling pass lowered, so more piles ran
+//! twice: thick 100's rounds 1 611, against 1 133 with it); without it
+//! and only where no later item's bounds overlap the item's (rather than
+//! where none touches it): 7, 81, 227. A held item together with the
+//! items on it, transitively (up to 8, the pile LP over them): thick 10
+//! 5 → 7, thick 52 68 → 72, not kept. What it does not fix: a die tipping
+//! onto its side (its slopes grow without bound toward 90°, which a bottom
+//! plane cannot reach: dice at 83–88° held on one edge), and held items
+//! that carry others.
 //!
 //! **Restart.** What restoration does not fix leaves the SLP's state away
 //! from the pile the exact passes return: an item the exact pass must lift,

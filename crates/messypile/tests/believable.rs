@@ -521,6 +521,11 @@ fn report_thick_52(k: u64) -> (messypile::believable::BelievableReport, Vec<usiz
     report_pile(Family::Thick, 52, k)
 }
 
+/// How many of item `item`'s contact forces push on it from item `below`.
+fn pressed_on(out: &messypile::Layout, item: usize, below: usize) -> usize {
+    out.items[item].contacts.iter().filter(|c| c.below == Some(below) && c.force > 0.0).count()
+}
+
 #[test]
 fn thick_10_report_pile_3_rests_a_die_against_a_dies_side() {
     // `messypile report`'s thick pile of 10 with k = 3: die 7 leans its
@@ -533,8 +538,7 @@ fn thick_10_report_pile_3_rests_a_die_against_a_dies_side() {
     let items = Family::Thick.generate(10, 4 * 0x9E37_79B9 + 10);
     assert!(items[4].id == "die4" && items[7].id == "die7", "{:?}", items.iter().map(|i| &i.id).collect::<Vec<_>>());
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let against = out.items[7].contacts.iter().filter(|c| c.below == Some(4) && c.force > 0.0).count();
-    assert!(against > 0, "die 7's contacts: {:?}", out.items[7].contacts);
+    assert!(pressed_on(&out, 7, 4) > 0, "die 7's contacts: {:?}", out.items[7].contacts);
     let poses: Vec<Pose3> = out.poses().collect();
     let e = equilibrium(&items, &poses, EquilibriumParams::default());
     for i in [5, 7, 9] {
@@ -604,8 +608,7 @@ fn mixed_52_report_pile_14_rests_a_tarot_card_on_a_token_in_balance() {
         items.iter().map(|i| &i.id).collect::<Vec<_>>()
     );
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let on_token = out.items[50].contacts.iter().filter(|c| c.below == Some(47) && c.force > 0.0).count();
-    assert!(on_token > 0, "card 50's contacts: {:?}", out.items[50].contacts);
+    assert!(pressed_on(&out, 50, 47) > 0, "card 50's contacts: {:?}", out.items[50].contacts);
     let poses: Vec<Pose3> = out.poses().collect();
     let e = equilibrium(&items, &poses, EquilibriumParams::default());
     assert!(
@@ -619,16 +622,16 @@ fn mixed_52_report_pile_14_rests_a_tarot_card_on_a_token_in_balance() {
 #[test]
 fn thick_10_report_pile_1_brings_its_held_items_to_rest_alone() {
     // `messypile report`'s thick pile of 10 with k = 1: the SLP ran to its
-    // round bound with die 7 (tilted 72°, on card 2's edge) and card 9
-    // held by their trust bounds, and dice 7, cards 6 and 9 out of
-    // equilibrium. Nothing rests on either, so each is brought to rest
-    // alone, every other item fixed (module doc, Held items at rest
-    // alone): die 7 comes to lean on tile 6 too, and nothing is out.
+    // round bound with die 7 (tilted 72°, on card 2's edge) and the nine of
+    // spades (item 8) held by their trust bounds, and tile 6, die 7 and
+    // the nine out of equilibrium. Nothing rests on either, so each is
+    // brought to rest alone, every other item fixed (module doc, Held items
+    // at rest alone): die 7 comes to lean on tile 6 too, and nothing is
+    // out.
     let items = Family::Thick.generate(10, 2 * 0x9E37_79B9 + 10);
     assert!(items[6].id == "tile6" && items[7].id == "die7", "{:?}", items.iter().map(|i| &i.id).collect::<Vec<_>>());
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    let on_tile = out.items[7].contacts.iter().filter(|c| c.below == Some(6) && c.force > 0.0).count();
-    assert!(on_tile > 0, "die 7's contacts: {:?}", out.items[7].contacts);
+    assert!(pressed_on(&out, 7, 6) > 0, "die 7's contacts: {:?}", out.items[7].contacts);
     let (report, not_past) = report_pile(Family::Thick, 10, 1);
     assert!(report.unsettled <= 1, "{report:?}");
     assert!(not_past.is_empty(), "out of equilibrium, not past friction: {not_past:?}");
