@@ -1088,7 +1088,7 @@ fn build_rows(
 }
 
 /// [`build_rows`], of item `only`'s rows alone when it is given (the
-/// items below it fixed: `RestItem`'s single-item rounds).
+/// items below it fixed: `rest_alone`'s single-item rounds).
 fn build_rows_of(
     items: &[Item],
     th: &[Theta],
