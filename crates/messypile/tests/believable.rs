@@ -521,6 +521,18 @@ fn report_thick_52(k: u64) -> (messypile::believable::BelievableReport, Vec<usiz
     report_pile(Family::Thick, 52, k)
 }
 
+/// The report's pile `k` of `family` at `count` items (seed `(1 + k) ·
+/// 0x9E3779B9 + count`), after checking the ids a test names, and its
+/// believable layout.
+fn report_layout(family: Family, count: usize, k: u64, ids: &[(usize, &str)]) -> (Vec<Item>, messypile::Layout) {
+    let items = family.generate(count, (1 + k) * 0x9E37_79B9 + count as u64);
+    for &(i, id) in ids {
+        assert!(items[i].id == id, "{:?}", items.iter().map(|i| &i.id).collect::<Vec<_>>());
+    }
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    (items, out)
+}
+
 /// How many of item `item`'s contact forces push on it from item `below`.
 fn pressed_on(out: &messypile::Layout, item: usize, below: usize) -> usize {
     out.items[item].contacts.iter().filter(|c| c.below == Some(below) && c.force > 0.0).count()
@@ -535,9 +547,7 @@ fn thick_10_report_pile_3_rests_a_die_against_a_dies_side() {
     // shrank every trust region: dice 5 and 7 and tile 9 ended out of
     // equilibrium. With rows on the pair's separating axis (side contacts)
     // die 7 rests on the token, pressed against die 4's side.
-    let items = Family::Thick.generate(10, 4 * 0x9E37_79B9 + 10);
-    assert!(items[4].id == "die4" && items[7].id == "die7", "{:?}", items.iter().map(|i| &i.id).collect::<Vec<_>>());
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let (items, out) = report_layout(Family::Thick, 10, 3, &[(4, "die4"), (7, "die7")]);
     assert!(pressed_on(&out, 7, 4) > 0, "die 7's contacts: {:?}", out.items[7].contacts);
     let poses: Vec<Pose3> = out.poses().collect();
     let e = equilibrium(&items, &poses, EquilibriumParams::default());
@@ -601,13 +611,7 @@ fn mixed_52_report_pile_14_rests_a_tarot_card_on_a_token_in_balance() {
     // its horizontal part, held by the card's fixed 2D pose, left the card
     // 0.15 % out of balance (imbalance 0.0015 > 1e-3), the one item out in
     // the pile. Polishing every item's rows makes that force vertical too.
-    let items = Family::Mixed.generate(52, 15 * 0x9E37_79B9 + 52);
-    assert!(
-        items[47].id == "token47" && items[50].id == "tarot50",
-        "{:?}",
-        items.iter().map(|i| &i.id).collect::<Vec<_>>()
-    );
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let (items, out) = report_layout(Family::Mixed, 52, 14, &[(47, "token47"), (50, "tarot50")]);
     assert!(pressed_on(&out, 50, 47) > 0, "card 50's contacts: {:?}", out.items[50].contacts);
     let poses: Vec<Pose3> = out.poses().collect();
     let e = equilibrium(&items, &poses, EquilibriumParams::default());
@@ -628,9 +632,7 @@ fn thick_10_report_pile_1_brings_its_held_items_to_rest_alone() {
     // brought to rest alone, every other item fixed (module doc, Held items
     // at rest alone): die 7 comes to lean on tile 6 too, and nothing is
     // out.
-    let items = Family::Thick.generate(10, 2 * 0x9E37_79B9 + 10);
-    assert!(items[6].id == "tile6" && items[7].id == "die7", "{:?}", items.iter().map(|i| &i.id).collect::<Vec<_>>());
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let (_, out) = report_layout(Family::Thick, 10, 1, &[(6, "tile6"), (7, "die7")]);
     assert!(pressed_on(&out, 7, 6) > 0, "die 7's contacts: {:?}", out.items[7].contacts);
     let (report, not_past) = report_pile(Family::Thick, 10, 1);
     assert!(report.unsettled <= 1, "{report:?}");
