@@ -647,9 +647,11 @@ fn thick_10_report_pile_22_follows_a_dies_top_edge_as_it_tips() {
     // at fixed table points miss: where the LP raised the die 43 µm,
     // restoration lifted the card and the four items on it 32 µm each, the
     // steps were rejected, and the SLP ran to its round bound with dice 7
-    // and 8 held by trust regions of 1e-6; dice 7, 8 and tile 9 out of
-    // equilibrium. With rows that follow the contact's feature (the die's
-    // corner, the edges' crossing) it converges; die 8 and card 2 are out.
+    // and 8 held by trust regions of 1e-6; dice 7 and 8 and card 9 (the
+    // ten of spades) out of equilibrium. With rows that follow the
+    // contact's feature (the die's corner, the edges' crossing) it
+    // converges with 2 items out, die 8 and card 2 (1 since held items
+    // rest alone).
     let (report, not_past) = report_pile(Family::Thick, 10, 22);
     assert!(report.converged, "{report:?}");
     for i in [7, 9] {
