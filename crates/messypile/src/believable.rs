@@ -282,7 +282,15 @@
 //! and only where no later item's bounds overlap the item's (rather than
 //! where none touches it): 7, 81, 227. A held item together with the
 //! items on it, transitively (up to 8, the pile LP over them): thick 10
-//! 5 → 7, thick 52 68 → 72, not kept. What it does not fix: a die tipping
+//! 5 → 7, thick 52 68 → 72, not kept. A candidate that slides under an
+//! earlier item's overhang (a row between them violated, the two apart) is
+//! rejected, and an item whose closing LP has no solution goes back to
+//! where it started: until session 21 such an item kept the pile's forces
+//! for a pose it had left (the report's thick pile of 52, k = 2: token 23's
+//! whole weight on the nine of hearts, 2.1 mm away; 28 forces across gaps
+//! over 10 µm in the report's 42 thick piles of 52, one of 50 mm, now 1).
+//! Measured as above: thick 10 5 → 6, thick 52 68 → 65, thick 100 183 →
+//! 169, mixed 100 9 → 9, mixed 200 25 → 23. What it does not fix: a die tipping
 //! onto its side (its slopes grow without bound toward 90°, which a bottom
 //! plane cannot reach: dice at 83–88° held on one edge), and held items
 //! that carry others.
@@ -2647,6 +2655,7 @@ fn rest_alone(
     let mut aabbs: Vec<(Vec3, Vec3)> = boxes.iter().map(Obb::aabb).collect();
     let mut trust = vec![0.0; n];
     let (mut jr, mut jk) = (Vec::new(), Vec::new());
+    let (mut cr, mut ck) = (Vec::new(), Vec::new());
     let mut near: Vec<usize> = Vec::new();
     // Whether box `bj` (item j's) comes within `tol` of a later item.
     let touches_later = |boxes: &[Obb], aabbs: &[(Vec3, Vec3)], j: usize, bj: &Obb, tol: f64| {
@@ -2672,10 +2681,11 @@ fn rest_alone(
             continue;
         }
         let height = |t: Theta| pose_of(&items[j], t).transform_point(items[j].bbox.center()).y;
+        let start = th[j];
         let mut region = INITIAL_TRUST_REGION;
+        trust[j] = region;
+        build_rows_of(items, th, &trust, (false, features), Some(j), &mut jr, &mut jk);
         for _ in 0..REST_ALONE_ROUNDS {
-            trust[j] = region;
-            build_rows_of(items, th, &trust, (false, features), Some(j), &mut jr, &mut jk);
             let Ok(sol) = lp_of(&jr, j, th[j]) else { break };
             if sol.x.iter().all(|d| d.abs() < CONVERGED_STEP) {
                 break;
@@ -2716,8 +2726,23 @@ fn rest_alone(
                     aabbs[j] = boxes[j].aabb();
                 }
             }
-            if clear && height(cand) < height(th[j]) && !touches_later(&boxes, &aabbs, j, &boxes[j], 0.0) {
+            let mut accept = clear && height(cand) < height(th[j]) && !touches_later(&boxes, &aabbs, j, &boxes[j], 0.0);
+            if accept {
+                // Not under an earlier item's overhang: the drop can take
+                // a candidate that slid off its support below the edge of
+                // an earlier item over it, where the rows say "on top"
+                // and no LP step can get it out (the report's thick pile
+                // k = 2 of 52: token 23 off tile 21 onto card 10, 2.1 mm
+                // under tile 21, its closing LP infeasible).
+                let current = th[j];
                 th[j] = cand;
+                build_rows_of(items, th, &trust, (false, features), Some(j), &mut cr, &mut ck);
+                accept = !under_overhang(&cr, &ck);
+                th[j] = if accept { cand } else { current };
+            }
+            if accept {
+                core::mem::swap(&mut jr, &mut cr);
+                core::mem::swap(&mut jk, &mut ck);
                 if (0..2).any(|k| sol.x[k].abs() >= 0.99 * region) {
                     region = (region * 2.0).min(MAX_TRUST_REGION);
                 }
@@ -2728,19 +2753,38 @@ fn rest_alone(
                     break;
                 }
             }
+            trust[j] = region;
+            set_bounds(&mut jr, &jk, &trust);
         }
-        // Its rows and forces where it ended.
+        // Its rows and forces where it ended; where its LP there has no
+        // solution, it goes back to where it started, whose rows and
+        // forces the pile's are.
         trust[j] = CLOSING_TRUST_REGION;
-        build_rows_of(items, th, &trust, (false, features), Some(j), &mut jr, &mut jk);
-        if let Ok(sol) = lp_of(&jr, j, th[j]) {
-            forces.retain(|&(id, _)| rows[id].up != j);
-            let base = rows.len();
-            rows.extend_from_slice(&jr);
-            kinds.extend_from_slice(&jk);
-            forces.extend(sol.basis.iter().zip(&sol.mu).map(|(&b, &mu)| (base + b, mu)));
+        set_bounds(&mut jr, &jk, &trust);
+        match lp_of(&jr, j, th[j]) {
+            Ok(sol) => {
+                forces.retain(|&(id, _)| rows[id].up != j);
+                let base = rows.len();
+                rows.extend_from_slice(&jr);
+                kinds.extend_from_slice(&jk);
+                forces.extend(sol.basis.iter().zip(&sol.mu).map(|(&b, &mu)| (base + b, mu)));
+            }
+            Err(_) => {
+                th[j] = start;
+                boxes[j] = Obb::new(&items[j], pose_of(&items[j], start));
+                aabbs[j] = boxes[j].aabb();
+            }
         }
         trust[j] = 0.0;
     }
+}
+
+/// Whether one of an item's rows (`rest_alone`'s, built at a pose clear of
+/// every earlier item) puts it below an earlier item's upper surface by more
+/// than [`crate::tolerance::LINEAR_SLOP_M`]: the two do not intersect, so it
+/// is under the earlier one's overhang.
+fn under_overhang(rows: &[PileRow], kinds: &[RowKind]) -> bool {
+    rows.iter().zip(kinds).any(|(r, k)| matches!(k, RowKind::Pair { .. }) && r.rhs > crate::tolerance::LINEAR_SLOP_M)
 }
 
 /// Whether two axis-aligned bounds overlap or touch in the table plane.

@@ -640,6 +640,31 @@ fn thick_10_report_pile_1_brings_its_held_items_to_rest_alone() {
 }
 
 #[test]
+fn thick_52_report_pile_2_rests_token_23_alone_where_it_lands() {
+    // `messypile report`'s thick pile of 52 with k = 2: token 23, held by
+    // its trust bound on the edge of the nine of hearts (item 21), was
+    // brought to rest alone; its candidate slid off the card and was
+    // dropped onto the jack of spades (item 10), 2.1 mm under the nine's
+    // edge. Its rows there said "on top of the nine", no LP step could meet
+    // them, so its closing LP failed and it kept the pile's forces: its
+    // whole weight pushed up by the nine at a corner 2.1 mm away (27 such
+    // forces over the report's 42 thick piles of 52, one 50 mm from its
+    // item). A candidate under an earlier item's overhang is rejected now,
+    // and an item whose closing LP fails goes back to where it started:
+    // every force pushes from what touches it.
+    let (items, out) = report_layout(Family::Thick, 52, 2, &[(10, "JS"), (21, "9H"), (23, "token23")]);
+    let poses: Vec<Pose3> = out.poses().collect();
+    let boxes = messypile::check::boxes(&items, &poses);
+    for (i, r) in out.items.iter().enumerate() {
+        for c in r.contacts.iter().filter(|c| c.force > 0.0) {
+            let gap = c.below.map_or(boxes[i].lowest(), |d| messypile::check::separation(&boxes[i], &boxes[d]).0);
+            assert!(gap <= CONTACT_TOLERANCE_M, "item {i}'s force from {:?} acts across a gap of {gap} m", c.below);
+        }
+    }
+    assert!(pressed_on(&out, 23, 10) > 0, "token 23's contacts: {:?}", out.items[23].contacts);
+}
+
+#[test]
 fn thick_10_report_pile_22_follows_a_dies_top_edge_as_it_tips() {
     // `messypile report`'s thick pile of 10 with k = 22: die 4, tilted 8°,
     // under card 5, tilted 15°. The die's top edge moves sideways as it
