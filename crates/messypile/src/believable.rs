@@ -309,6 +309,21 @@
 //! pile of the deal, scatter, stack or fan families of 52 (seeds 1–3)
 //! restarts, nor any pile of the determinism corpus.
 //!
+//! **Open contacts.** A force is returned only where its item touches what
+//! it pushes from at the poses returned (the table, or an item within
+//! [`crate::check::CONTACT_TOLERANCE_M`]); a row whose contact is open
+//! there belongs to a step the SLP did not take, and its item is counted
+//! with those the layout did not rest ([`BelievableReport::unsettled`]).
+//! An SLP that ends unconverged can leave such rows: the report's thick
+//! pile of 200, k = 16, left tile 192 on the table with its LP's whole
+//! weight on a six of diamonds (item 187), 227 mm above it, the climb onto
+//! that card being the step every round rejected (a later item under an earlier one's
+//! overhang, which restoration does not fix, above). Over the report's
+//! piles before this rule (session 21, a scratch harness), forces across
+//! gaps over 10 µm: thick 52 1 of 6 229, thick 200 26 of 19 112 (and 101
+//! before the rest alone's overhang test), mixed 200 2 of 20 301; none
+//! between 1 and 10 µm, none on piles of cards.
+//!
 //! **Rows between cards.** In a pile of cards alone (every item thin,
 //! [`THIN_ITEM_RATIO`]; since session 20 in every pile, below) a row of
 //! the plane phase is the gap of the
@@ -505,6 +520,10 @@ pub const PIVOTS_PER_ITEM: u32 = 200;
 pub const HEIGHT_STEP_SIZES: f64 = 2.0;
 
 /// A force the solver found between an item and what holds it up.
+///
+/// Guarantee: the item touches what the force pushes from at the poses
+/// returned (the table, or `below` within
+/// [`crate::check::CONTACT_TOLERANCE_M`]; module doc, Open contacts).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ContactForce {
     /// The item below (`None`: the table).
@@ -551,10 +570,11 @@ pub struct BelievableReport {
     /// Items that the returned round's LP held up partly by a trust-region
     /// bound on their slopes rather than by contacts (a bound's multiplier
     /// above 10⁻⁹ of the item's weight; for an item brought to rest alone,
-    /// module doc, Held items at rest alone, its own last LP): the SLP
-    /// stopped before they came to rest, so they are not in static
-    /// equilibrium even in its model (0 when every item is held by
-    /// contacts alone).
+    /// module doc, Held items at rest alone, its own last LP), or by a
+    /// contact that is open at the poses returned (module doc, Open
+    /// contacts): the SLP stopped before they came to rest, so they are
+    /// not in static equilibrium even in its model (0 when every item is
+    /// held by contacts alone).
     pub unsettled: u32,
     /// Whether the layout was run once more from where the exact passes
     /// left its first SLP (a lift or a settle past
@@ -820,6 +840,26 @@ struct Faces {
     down: Vec<Face>,
     /// Projection of the whole box: the convex hull of its 8 corners.
     shadow: Option<ConvexPolygon>,
+}
+
+impl Faces {
+    /// A stand-in for an item whose faces a row build never reads.
+    fn unused() -> Self {
+        Faces {
+            tilt: 0.0,
+            poses: [Pose3::new(Vec3::ZERO, crate::geom::Quat::IDENTITY); 5],
+            world: [[Vec3::ZERO; 8]; 5],
+            up: Vec::new(),
+            down: Vec::new(),
+            shadow: None,
+        }
+    }
+}
+
+/// Whether two bounds in the table plane overlap or touch (the test of
+/// [`Grid::earlier`]).
+fn bounds_touch((lo_a, hi_a): &Bounds2, (lo_b, hi_b): &Bounds2) -> bool {
+    lo_a.x <= hi_b.x && lo_b.x <= hi_a.x && lo_a.z <= hi_b.z && lo_b.z <= hi_a.z
 }
 
 fn faces(item: &Item, th: Theta, corners_at_all_poses: bool) -> Faces {
@@ -1111,19 +1151,43 @@ fn build_rows_of(
     // Feature rows (plane phase of a pile of cards, module doc) read every
     // box corner at all five poses; other rows only at the current one.
     let features = features && !vertical;
-    let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t, features)).collect();
     // Candidate pairs: overlapping bounds of the shadows.
     // Heights do not matter for "overlap in the table plane": the boxes'
     // bounds in x and z, streamed most recent first by a grid (memory O(N);
     // the pair lists it replaces were 1.2 GB for a 10 000-card stack).
-    let bounds: Vec<Bounds2> = items
-        .iter()
-        .zip(&fs)
-        .map(|(it, f)| {
-            let (lo, hi) = Obb::new(it, f.poses[0]).aabb();
-            (lo.xz(), hi.xz())
-        })
-        .collect();
+    let bounds_at = |it: &Item, pose: Pose3| {
+        let (lo, hi) = Obb::new(it, pose).aabb();
+        (lo.xz(), hi.xz())
+    };
+    let (fs, bounds): (Vec<Faces>, Vec<Bounds2>) = match only {
+        None => {
+            let fs: Vec<Faces> = items.iter().zip(th).map(|(it, &t)| faces(it, t, features)).collect();
+            let bounds = items.iter().zip(&fs).map(|(it, f)| bounds_at(it, f.poses[0])).collect();
+            (fs, bounds)
+        }
+        // For one item's rows, the faces of the items the grid can hand it
+        // (bounds that overlap or touch its own, as `Grid::earlier` tests
+        // them); the others' are never read, and an empty stand-in saves
+        // `rest_alone` building every face of the pile in each of its
+        // rounds (callgrind, a thick pile of 200: 2.3 % of the layout,
+        // most of it here).
+        Some(o) => {
+            let bounds: Vec<Bounds2> = items.iter().zip(th).map(|(it, &t)| bounds_at(it, pose_of(it, t))).collect();
+            let fs = items
+                .iter()
+                .zip(th)
+                .enumerate()
+                .map(|(i, (it, &t))| {
+                    if i == o || (i < o && bounds_touch(&bounds[i], &bounds[o])) {
+                        faces(it, t, features)
+                    } else {
+                        Faces::unused()
+                    }
+                })
+                .collect();
+            (fs, bounds)
+        }
+    };
     let grid = Grid::new(&bounds);
     // Boxes for the side contacts' separating axes; a pile of cards alone
     // has none (module doc, Side contacts).
@@ -2094,11 +2158,27 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     // Forces per item, from the last round's multipliers.
     let mut per: Vec<Vec<ContactForce>> = vec![Vec::new(); n];
     let mut held = vec![false; n];
+    let boxes: Vec<Obb> = items.iter().zip(&poses).map(|(it, &p)| Obb::new(it, p)).collect();
     for (id, l) in forces {
         if !(l > 0.0) {
             continue;
         }
         let r = rows[id];
+        // A force of a row whose contact is open at the poses returned
+        // (module doc, Open contacts) is not a force on this pile: left
+        // out, and its item counted with those the layout did not rest.
+        let gap = match kinds[id] {
+            RowKind::Table(_) => boxes[r.up].lowest(),
+            RowKind::Pair { below, .. } | RowKind::Side { below, .. } => separation(&boxes[r.up], &boxes[below]).0,
+            RowKind::Bound(_) => 0.0,
+        };
+        if gap > crate::check::CONTACT_TOLERANCE_M {
+            if !held[r.up] {
+                held[r.up] = true;
+                report.unsettled += 1;
+            }
+            continue;
+        }
         match kinds[id] {
             RowKind::Table(c) => {
                 let point = poses[r.up].transform_point(items[r.up].bbox.corners()[c]);

@@ -147,6 +147,23 @@ proptest! {
         let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &listed);
         prop_assert!(e.not_in_equilibrium.is_empty(), "{} {} seed {}: out {:?}, listed {:?}", f.name(), n, seed, e.not_in_equilibrium, listed);
     }
+
+    /// Every contact force a believable layout returns pushes on its item
+    /// from what touches it at the poses returned: the table, or an item
+    /// within the contact tolerance.
+    #[test]
+    fn contact_forces_act_where_items_touch(f in family(), n in 2usize..24, seed in 0u64..1_000_000) {
+        let items = f.generate(n, seed);
+        let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+        let poses: Vec<Pose3> = out.poses().collect();
+        let boxes = messypile::check::boxes(&items, &poses);
+        for (i, r) in out.items.iter().enumerate() {
+            for c in &r.contacts {
+                let gap = c.below.map_or(boxes[i].lowest(), |d| messypile::check::separation(&boxes[i], &boxes[d]).0);
+                prop_assert!(gap <= CONTACT_TOLERANCE_M, "{} {} seed {}: item {}'s force from {:?} across {} m", f.name(), n, seed, i, c.below, gap);
+            }
+        }
+    }
 }
 
 /// FNV-1a over the bits of every pose of a fixed corpus, and its friction
