@@ -288,7 +288,8 @@
 //! where it started: until session 21 such an item kept the pile's forces
 //! for a pose it had left (the report's thick pile of 52, k = 2: token 23's
 //! whole weight on the nine of hearts, 2.1 mm away; 28 forces across gaps
-//! over 10 µm in the report's 42 thick piles of 52, one of 50 mm, now 1).
+//! over 10 µm in the report's 42 thick piles of 52, one of 50 mm; 1 after
+//! this change, none with the rule of Open contacts, below).
 //! Measured as above: thick 10 5 → 6, thick 52 68 → 65, thick 100 183 →
 //! 169, mixed 100 9 → 9, mixed 200 25 → 23. What it does not fix: a die tipping
 //! onto its side (its slopes grow without bound toward 90°, which a bottom
@@ -317,8 +318,8 @@
 //! An SLP that ends unconverged can leave such rows: the report's thick
 //! pile of 200, k = 16, left tile 192 on the table with its LP's whole
 //! weight on a six of diamonds (item 187), 227 mm above it, the climb onto
-//! that card being the step every round rejected (a later item under an earlier one's
-//! overhang, which restoration does not fix, above). Over the report's
+//! that card being the step every round rejected (a later item under an
+//! earlier one's overhang, which restoration does not fix, above). Over the report's
 //! piles before this rule (session 21, a scratch harness), forces across
 //! gaps over 10 µm: thick 52 1 of 6 229, thick 200 26 of 19 112 (and 101
 //! before the rest alone's overhang test), mixed 200 2 of 20 301; none
@@ -1169,8 +1170,8 @@ fn build_rows_of(
         // (bounds that overlap or touch its own, as `Grid::earlier` tests
         // them); the others' are never read, and an empty stand-in saves
         // `rest_alone` building every face of the pile in each of its
-        // rounds (callgrind, a thick pile of 200: 2.3 % of the layout,
-        // most of it here).
+        // rounds (callgrind, `examples/probe thick 200 1 0`: 17.66 →
+        // 17.48 G instructions, the same bits).
         Some(o) => {
             let bounds: Vec<Bounds2> = items.iter().zip(th).map(|(it, &t)| bounds_at(it, pose_of(it, t))).collect();
             let fs = items
@@ -2712,10 +2713,13 @@ pub const REST_ALONE_ROUNDS: u32 = 32;
 /// candidate is lifted straight up clear of the table and the items below
 /// (as restoration lifts), then lowered straight down onto the first thing
 /// it meets, and taken if it lowers the item's centre of mass without
-/// touching a later item; otherwise the trust region shrinks fourfold. The
+/// touching a later item or lying under an earlier one's overhang
+/// ([`under_overhang`]); otherwise the trust region shrinks fourfold. The
 /// item's rows and forces then replace its own in `rows`, `kinds` and
 /// `forces`: those of its LP at the pose it ends in, with the closing
-/// rounds' trust region ([`CLOSING_TRUST_REGION`]).
+/// rounds' trust region ([`CLOSING_TRUST_REGION`]); where that LP has no
+/// solution, the item goes back to where it started, with the pile's rows
+/// and forces.
 fn rest_alone(
     items: &[Item],
     th: &mut [Theta],
@@ -2812,8 +2816,9 @@ fn rest_alone(
                 // a candidate that slid off its support below the edge of
                 // an earlier item over it, where the rows say "on top"
                 // and no LP step can get it out (the report's thick pile
-                // k = 2 of 52: token 23 off tile 21 onto card 10, 2.1 mm
-                // under tile 21, its closing LP infeasible).
+                // k = 2 of 52: token 23 off the nine of hearts, item 21,
+                // onto the jack of spades, item 10, 2.1 mm under the
+                // nine's edge; its closing LP had no solution).
                 let current = th[j];
                 th[j] = cand;
                 build_rows_of(items, th, &trust, (false, features), Some(j), &mut cr, &mut ck);
