@@ -111,7 +111,11 @@ export interface ItemDetail {
   unbalanced: boolean;
 }
 
-/** A contact force holding an item up (mode believable). */
+/**
+ * A contact force holding an item up (mode believable). The item touches
+ * what the force pushes from at the poses returned: the table, or `below`
+ * within 1 µm.
+ */
 export interface Contact {
   /** The item held. */
   item: number;
