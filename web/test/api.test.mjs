@@ -41,8 +41,9 @@ test('the module speaks the ABI this package was built for', () => {
 });
 
 test('a thick pile lists the items past friction and the unbalanced ones as the native layout does', () => {
-  // Thick family, 10 items, seed 10: one card past friction, one token unbalanced.
-  const sceneJson = native(['deal', '--family', 'thick', '--count', '10', '--seed', '10']);
+  // Thick family, 10 items, seed 109: the eight of spades past friction,
+  // the nine unbalanced (seed 10 until session 21, whose pile now stands).
+  const sceneJson = native(['deal', '--family', 'thick', '--count', '10', '--seed', '109']);
   const nat = JSON.parse(native(['layout'], sceneJson));
   // With their masses (cards 1.8, tiles 12, ...): the loads decide who stands.
   const items = JSON.parse(sceneJson).items;
@@ -223,21 +224,26 @@ test('mode believable reports the items not yet at rest (thick pile, seed 1)', (
   // restoration of every candidate let this pile converge in 12 rounds,
   // 3 since a stop with held items reopens their trust regions and runs
   // the pile to its round bound, 2 since session 15's side contacts, 5
-  // since session 20's feature rows in piles with thick items); the module
-  // must say the same.
+  // since session 20's feature rows in piles with thick items, 0 since
+  // session 21 lets a later item lie under an earlier one, clear of it:
+  // 16 rounds, converged); the module must say the same.
   const items = mp.scene('thick', 52, 1);
   const out = mp.layoutPile(items, { mode: 'believable' });
-  assert.equal(out.report.unsettled, 5);
+  assert.equal(out.report.unsettled, 0);
+  assert.equal(out.report.iterations, 16);
+  assert.equal(out.report.converged, true);
   assert.equal(out.report.restarted, false);
 });
 
 test('mode believable says when it ran once more from where its exact passes left it', () => {
-  // The report's thick pile k = 29 of 52 (seed 30 × 0x9E3779B9 + 52): its
-  // first run ends with items the exact passes move; natively
-  // `BelievableReport::restarted` (tests/believable.rs; k = 3 until
-  // session 15's side contacts, since which its first run suffices; k = 20
-  // until session 20's feature rows and rest alone).
-  const items = mp.scene('thick', 52, 30 * 0x9e3779b9 + 52);
+  // The report's thick pile k = 19 of 100 (seed 20 × 0x9E3779B9 + 100):
+  // its first run ends with items the exact passes move; natively
+  // `BelievableReport::restarted` (tests/believable.rs; the thick pile of
+  // 52 k = 3 until session 15's side contacts, since which its first run
+  // suffices; k = 20 until session 20's feature rows and rest alone; k = 29
+  // until session 21, since which no thick pile of 52 the report lays out
+  // restarts).
+  const items = mp.scene('thick', 100, 20 * 0x9e3779b9 + 100);
   const out = mp.layoutPile(items, { mode: 'believable' });
   assert.equal(out.report.restarted, true);
   assert.ok(out.report.maxSettle < 1e-6 && out.report.maxLift < 1e-6);

@@ -9,7 +9,9 @@
 //!
 //! * **table**: every bottom corner of every item at `y ≥ 0`;
 //! * **pairs**: where a later item `j` overlaps an earlier item `i` in the
-//!   table plane, `j`'s lower surface lies on or above `i`'s upper surface.
+//!   table plane, `j`'s lower surface lies on or above `i`'s upper surface
+//!   (unless one of them is thick and `j` lies under `i`, clear of it:
+//!   below, Under an earlier item).
 //!   The upper surface of a box is its up-facing faces (the top, and the
 //!   sides a tilt turns up), the lower surface its down-facing faces; over
 //!   each cell where one face of each overlaps, the gap is linear, so the
@@ -181,6 +183,32 @@
 //! 200 1 717, mixed 100 98, thick 10 13. With axes of either sense, thick
 //! 52 711; only axes rising by more than 0.02, thick 52 249. Piles of
 //! cards alone have no such rows.
+//!
+//! **Under an earlier item.** The pair rows put the later item on top, but
+//! a later item can lie partly under an earlier one without touching it: a
+//! token beside a tile tilted over it, a die under a card's raised edge.
+//! Its rows then said "climb over it", violated by millimetres, so every
+//! step that slid it there was rejected for the new overlap and the items
+//! in it shrank their trust regions until their bounds held them (the
+//! report's thick pile of 52, k = 1: 7 of its 26 rounds rejected so, 23
+//! items held at the end; the thick pile of 200, k = 16: a tile on the
+//! table whose LP put its weight on a card 227 mm above it, the climb being
+//! the step every round rejected). Where one of the two is thick and their
+//! exact separation ([`crate::check::separation`]) is apart, beyond
+//! touching, across an axis that falls from the earlier item to the later,
+//! the pair has no rows and the earlier item does not cover the later
+//! one's shadow; should the step bring them into contact, restoration
+//! (below) lifts the later one out, and the merit judges it. Measured on
+//! the report's seeds (42 piles, 34 at 200), out of equilibrium with those
+//! reported past friction held, before → after: thick 10 6 → 5, thick 52
+//! 65 → 39, thick 100 169 → 101, thick 200 294 → 136, mixed 52 0 → 0,
+//! mixed 100 9 → 8, mixed 200 23 → 18; piles converged: thick 52 18 → 32
+//! of 42, thick 100 7 → 20, thick 200 1 → 9 of 34; items a bound holds at
+//! the end, thick 52: 214 → 80. Variants on thick 52: axes falling by
+//! more than 0.05, 0.2, 0.5 in y: 42, 49, 36; apart by more than 0, 0.1
+//! mm, 1 mm: 37, 42, 39 (1 µm, this: 39). Two thin items keep their rows
+//! (a pile of cards alone builds no boxes, Side contacts below); a card
+//! under another card's raised edge was not measured.
 //!
 //! **Restoration.** Every candidate (of the frictionless SLP and of the
 //! polish) is first lifted, item by item in placement order, straight up
@@ -1257,6 +1285,16 @@ fn build_rows_of(
             // near-duplicate rows, which make the LP degenerate).
             // Any overlap with what is left counts, however small: a small
             // item can rest on a sliver of a larger one.
+            // The boxes' exact separation, where one of them is thick (a
+            // pile of cards alone has no boxes: module doc, Side contacts).
+            let sep =
+                (!obbs.is_empty() && (!is_thin(&items[i]) || !is_thin(item))).then(|| separation(&obbs[i], &obbs[j]));
+            // Apart across an axis that falls from i to j: j lies under i,
+            // clear of it, so i neither holds j up nor covers its shadow
+            // (module doc, Under an earlier item).
+            if sep.is_some_and(|(gap, axis)| gap > LINEAR_SLOP_M && axis.y < 0.0) {
+                return true;
+            }
             let touched = uncovered.iter().zip(&uncovered_bounds).any(|(p, b)| near(b) && p.intersection(si).is_some());
             // Row "j's face gj on or above i's face fi at v".
             let push_pair_row = |fi: &Face, gj: &Face, v: Vec2, rows: &mut Vec<PileRow>, kinds: &mut Vec<RowKind>| {
@@ -1278,13 +1316,10 @@ fn build_rows_of(
             // steep axis that rises from i to j: a side contact, which the
             // shadow-overlap rows ("j over i") get wrong; rows on that axis
             // instead (module doc, Side contacts).
-            let side = if is_thin(&items[i]) && is_thin(item) {
-                None
-            } else {
-                let (gap, axis) = separation(&obbs[i], &obbs[j]);
+            let side = sep.and_then(|(gap, axis)| {
                 (gap > -LINEAR_SLOP_M && gap < SIDE_CONTACT_GAP_M && axis.y > 0.0 && axis.y < SIDE_MAX_NORMAL_Y)
                     .then_some(axis)
-            };
+            });
             if let Some(axis) = side {
                 push_side_rows(items, i, j, &fs, axis, rows, kinds);
             } else if touched {

@@ -666,9 +666,13 @@ fn thick_52_report_pile_2_rests_token_23_alone_where_it_lands() {
     // them, so its closing LP failed and it kept the pile's forces: its
     // whole weight pushed up by the nine at a corner 2.1 mm away (27 such
     // forces over the report's 42 thick piles of 52, one 50 mm from its
-    // item). A candidate under an earlier item's overhang is rejected now,
+    // item). A candidate under an earlier item's overhang was then rejected,
     // and an item whose closing LP fails goes back to where it started:
-    // every force pushes from what touches it.
+    // every force pushes from what touches it. Since a later item may lie
+    // under an earlier one, clear of it, with no rows between them (module
+    // doc, Under an earlier item), the token comes to rest flat on the
+    // jack, under the nine's edge (tilted 0.8°, as the jack; 12.9° and
+    // held on the nine's edge before).
     let (items, out) = report_layout(Family::Thick, 52, 2, &[(10, "JS"), (21, "9H"), (23, "token23")]);
     let poses: Vec<Pose3> = out.poses().collect();
     let boxes = messypile::check::boxes(&items, &poses);
@@ -679,6 +683,7 @@ fn thick_52_report_pile_2_rests_token_23_alone_where_it_lands() {
         }
     }
     assert!(pressed_on(&out, 23, 10) > 0, "token 23's contacts: {:?}", out.items[23].contacts);
+    assert!(poses[23].tilt() < 2f64.to_radians(), "token 23 tilted {}°", poses[23].tilt().to_degrees());
 }
 
 #[test]
@@ -731,13 +736,15 @@ fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
     let (report, not_past) = report_thick_52(3);
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
     assert!(not_past.len() <= 16, "out of equilibrium, not past friction: {not_past:?}");
-    // The restart itself, on a pile that still takes it (k = 29: 46 rounds
-    // over both runs, 1 item out and not past friction; until session 20,
-    // k = 20, which no longer restarts).
-    let (report, not_past) = report_thick_52(29);
+    // The restart itself, on a pile that still takes it: the report's thick
+    // pile of 100, k = 19 (51 rounds over both runs, nothing out and not
+    // past friction; until session 20 the thick pile of 52, k = 20, then
+    // k = 29, neither of which restarts since session 21 lets a later item
+    // lie under an earlier one, clear of it).
+    let (report, not_past) = report_pile(Family::Thick, 100, 19);
     assert!(report.restarted, "{report:?}");
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
-    assert!(not_past.len() <= 8, "out of equilibrium, not past friction: {not_past:?}");
+    assert!(not_past.len() <= 4, "out of equilibrium, not past friction: {not_past:?}");
 }
 
 #[test]
