@@ -234,7 +234,8 @@
 //! solved round, so a polished state could keep an intersection for the
 //! exact pass to lift: the report's thick pile k = 18 of 52, a die lifted
 //! 7 mm and 18 items out, 5 with it): thick 52 421 → 408, fans of 200
-//! 102 → 103. Not fixed: a step that slides an item partly under an
+//! 102 → 103. Not fixed (until session 21, where one of the two is
+//! thick: Under an earlier item, above): a step that slides an item partly under an
 //! earlier one without intersecting it (restoration only clears), whose
 //! rows at the restored pose then demand it climb out, so no later
 //! candidate lowers the energy (thick 52, k = 3: a die left 14 mm over the
