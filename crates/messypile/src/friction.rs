@@ -51,7 +51,9 @@
 //! item and repaired only locally, so an item may be listed though some
 //! other choice of forces would balance it. Measured (the report's seeds,
 //! against the exact check at μ = 1 000): fans of 200 cards list items
-//! that stand; see README, "What mode believable does not do yet".
+//! that stand (82 over the report's 34 fans of 200, session 21, every one
+//! standing; `docs/report-200.md`, the column "listed unbalanced / of them
+//! out"), and so do 58 of the 66 items listed on its mixed piles of 200.
 
 use crate::believable::ContactForce;
 use crate::check::{boxes, contacts, tangents, Contact, CONTACT_TOLERANCE_M};
