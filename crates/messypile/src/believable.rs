@@ -465,7 +465,7 @@ use crate::layout::{pose_on_plane, Config};
 use crate::mass::SeedMassParams;
 use crate::pile_lp::{solve_pile_with, Budget, PileRow};
 use crate::polygon::ConvexPolygon;
-use crate::spatial::{polygon_bounds, Bounds2, Grid, GrowingGrid};
+use crate::spatial::{bounds_touch, polygon_bounds, Bounds2, Grid, GrowingGrid};
 use crate::tolerance::LINEAR_SLOP_M;
 
 /// Items no thicker than this fraction of their smaller horizontal size
@@ -886,12 +886,6 @@ impl Faces {
     }
 }
 
-/// Whether two bounds in the table plane overlap or touch (the test of
-/// [`Grid::earlier`]).
-fn bounds_touch((lo_a, hi_a): &Bounds2, (lo_b, hi_b): &Bounds2) -> bool {
-    lo_a.x <= hi_b.x && lo_b.x <= hi_a.x && lo_a.z <= hi_b.z && lo_b.z <= hi_a.z
-}
-
 fn faces(item: &Item, th: Theta, corners_at_all_poses: bool) -> Faces {
     let thetas = [
         th,
@@ -1196,8 +1190,9 @@ fn build_rows_of(
             (fs, bounds)
         }
         // For one item's rows, the faces of the items the grid can hand it
-        // (bounds that overlap or touch its own, as `Grid::earlier` tests
-        // them); the others' are never read, and an empty stand-in saves
+        // (bounds that overlap or touch its own: `bounds_touch`, the test
+        // `Grid::earlier` filters by); the others' are never read, and an
+        // empty stand-in saves
         // `rest_alone` building every face of the pile in each of its
         // rounds (callgrind, `examples/probe thick 200 1 0`: 17.66 →
         // 17.48 G instructions, the same bits).
@@ -2910,7 +2905,7 @@ fn under_overhang(rows: &[PileRow], kinds: &[RowKind]) -> bool {
 
 /// Whether two axis-aligned bounds overlap or touch in the table plane.
 fn overlap_xz((lo_a, hi_a): (Vec3, Vec3), (lo_b, hi_b): (Vec3, Vec3)) -> bool {
-    lo_a.x <= hi_b.x && lo_b.x <= hi_a.x && lo_a.z <= hi_b.z && lo_b.z <= hi_a.z
+    bounds_touch(&(lo_a.xz(), hi_a.xz()), &(lo_b.xz(), hi_b.xz()))
 }
 
 /// How far box `j` must move along `dir` to clear the table and every

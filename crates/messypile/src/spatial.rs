@@ -36,6 +36,13 @@ pub fn reach_bounds(item: &Item) -> Bounds2 {
     (Vec2::new(x - r, z - r), Vec2::new(x + r, z + r))
 }
 
+/// Whether two bounds overlap or touch (the test every query of [`Grid`]
+/// filters by).
+#[must_use]
+pub fn bounds_touch((lo_a, hi_a): &Bounds2, (lo_b, hi_b): &Bounds2) -> bool {
+    lo_a.x <= hi_b.x && lo_b.x <= hi_a.x && lo_a.z <= hi_b.z && lo_b.z <= hi_a.z
+}
+
 /// Bounds of a convex polygon's corners.
 #[must_use]
 pub fn polygon_bounds(corners: &[Vec2]) -> Bounds2 {
@@ -201,7 +208,6 @@ impl Grid {
                 }
             }
         }
-        let (lo_j, hi_j) = bounds[j];
         loop {
             let head = |&(list, at): &(&[usize], usize)| {
                 if up {
@@ -217,8 +223,7 @@ impl Grid {
                     c.1 = if up { c.1 + 1 } else { c.1 - 1 };
                 }
             }
-            let (lo_i, hi_i) = bounds[i];
-            if lo_i.x <= hi_j.x && lo_j.x <= hi_i.x && lo_i.z <= hi_j.z && lo_j.z <= hi_i.z && !f(i) {
+            if bounds_touch(&bounds[i], &bounds[j]) && !f(i) {
                 return;
             }
         }
