@@ -3,7 +3,7 @@
 // ABI version, so a drift fails loudly).
 
 /** Version of the buffer ABI this package speaks. */
-export const ABI_VERSION = 3;
+export const ABI_VERSION = 4;
 
 /** f64s per input item: x, z, yaw, min.xyz, max.xyz, mass. */
 export const ITEM_STRIDE = 10;
@@ -18,7 +18,7 @@ export const MEASURE_STRIDE = 4;
 /** f64s of the check summary. */
 export const SUMMARY_LEN = 8;
 /** f64s of the layout report. */
-export const REPORT_LEN = 13;
+export const REPORT_LEN = 14;
 /** f64s of the arrangement parameters. */
 export const PARAMS_LEN = 16;
 

@@ -152,6 +152,13 @@ export interface LayoutReport {
    * left the first run (they had moved an item by more than 1 µm).
    */
   restarted: boolean;
+  /**
+   * Mode believable: boxes that tipped over and were laid out resting on
+   * another of their faces (a die on its side; the engine's `rebase`
+   * module). Their poses are of the item as given, so such a box's tilt is
+   * near 90° (or 180°, upside down).
+   */
+  rebased: number;
 }
 
 /** The result of {@link layoutPile}. */
@@ -516,6 +523,7 @@ export class Messypile {
       reused: r[10]!,
       restarted: r[11] === 1,
       unbalanced: r[12]!,
+      rebased: r[13]!,
     };
     return { poses, items: details, contacts, report };
   }

@@ -32,9 +32,9 @@ pub const MEASURE_STRIDE: usize = 4;
 pub const SUMMARY_LEN: usize = 8;
 /// `f64`s of the layout report: `mode, iterations, converged, pivots,
 /// optimal, max_lift, rows, max_settle, past_friction_count, unsettled,
-/// reused, restarted, unbalanced_count` (mode `seed`: only `mode` and
-/// zeros).
-pub const REPORT_LEN: usize = 13;
+/// reused, restarted, unbalanced_count, rebased` (mode `seed`: only `mode`
+/// and zeros).
+pub const REPORT_LEN: usize = 14;
 /// `f64`s of the arrangement parameters (see [`arrange`]).
 pub const PARAMS_LEN: usize = 16;
 
@@ -251,6 +251,7 @@ pub fn encode_report(layout: &Layout) -> [f64; REPORT_LEN] {
         out[9] = f64::from(r.unsettled);
         out[10] = r.reused as f64;
         out[11] = f64::from(u8::from(r.restarted));
+        out[13] = f64::from(r.rebased);
     }
     out[12] = layout.unbalanced.len() as f64;
     out

@@ -30,7 +30,7 @@ use messypile::{Config, Error, Family, Item};
 use std::cell::RefCell;
 
 /// Version of the buffer ABI; bumped whenever a stride or meaning changes.
-pub const ABI_VERSION: u32 = 3;
+pub const ABI_VERSION: u32 = 4;
 
 /// The module's buffers. One instance per module (wasm32 has one thread).
 #[derive(Default)]

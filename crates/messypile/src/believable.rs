@@ -354,6 +354,22 @@
 //! before the rest alone's overhang test), mixed 200 2 of 20 301; none
 //! between 1 and 10 µm, none on piles of cards.
 //!
+//! **Tipped boxes.** An item's bottom plane reaches 90° of tilt only at
+//! infinite slope, so a die that tips over its edge stalls a degree or two
+//! short of lying on its side, on two contacts along the edge with its
+//! centre of mass past it (the report's thick piles of 52, session 21: 9
+//! of the 33 items the certificate listed unbalanced were dice at
+//! 87.7–88.5°). Where the certificate ([`crate::friction`]) lists a box
+//! tilted past [`crate::rebase::REBASE_MIN_TILT`], the layout
+//! ([`crate::layout_pile`]) lays the pile out once more, from the state
+//! this one left, with that box re-based onto the face it faces down with
+//! ([`crate::rebase`]), and keeps whichever layout's certificate lists
+//! fewer items ([`BelievableReport::rebased`]). The state remembers the
+//! face ([`PileState`]), so a layout from it rests the box on that face
+//! again. Measured over the report's seeds (session 22, out with the
+//! reported ones held): thick 52 39 → 30, thick 100 101 → 74, thick 200
+//! 136 → 104; mixed piles unchanged (18 at 200).
+//!
 //! **Rows between cards.** In a pile of cards alone (every item thin,
 //! [`THIN_ITEM_RATIO`]; since session 20 in every pile, below) a row of
 //! the plane phase is the gap of the
@@ -465,6 +481,7 @@ use crate::layout::{pose_on_plane, Config};
 use crate::mass::SeedMassParams;
 use crate::pile_lp::{solve_pile_with, Budget, PileRow};
 use crate::polygon::ConvexPolygon;
+use crate::rebase::BottomFace;
 use crate::spatial::{bounds_touch, polygon_bounds, Bounds2, Grid, GrowingGrid};
 use crate::tolerance::LINEAR_SLOP_M;
 
@@ -478,7 +495,7 @@ use crate::tolerance::LINEAR_SLOP_M;
 /// vertical-force polish, too, linearised only thin items' rows.)
 pub const THIN_ITEM_RATIO: f64 = 0.05;
 
-fn is_thin(item: &Item) -> bool {
+pub(crate) fn is_thin(item: &Item) -> bool {
     let size = item.bbox.size();
     size.y <= THIN_ITEM_RATIO * size.x.min(size.z)
 }
@@ -614,6 +631,12 @@ pub struct BelievableReport {
     /// Items whose poses and supports were taken from a previous layout of
     /// the same pile ([`layout_believable_from`]; 0 from scratch).
     pub reused: usize,
+    /// Boxes that tipped over and were laid out once more resting on
+    /// another of their faces ([`crate::rebase`]; the layout
+    /// [`layout_pile`](crate::layout_pile) does this, not
+    /// [`layout_believable_from`]): 0 when none did, or when the pile laid
+    /// out so was not the better one.
+    pub rebased: u32,
 }
 
 /// What a believable layout leaves for the next layout of the same pile:
@@ -634,6 +657,10 @@ pub struct BelievableReport {
 #[derive(Clone, Debug, PartialEq)]
 pub struct PileState {
     items: Vec<Item>,
+    /// The items laid out resting on another face ([`crate::rebase`]), by
+    /// index, with the face and the re-based copy that `th` and `active`
+    /// describe; in index order.
+    rebased: Vec<(usize, BottomFace, Item)>,
     th: Vec<Theta>,
     /// The returned round's active rows: what each stands for and its item.
     active: Vec<(RowKind, usize)>,
@@ -651,10 +678,52 @@ impl PileState {
     pub fn shared_prefix(&self, items: &[Item]) -> usize {
         self.items.iter().zip(items).take_while(|(a, b)| a == b).count()
     }
+
+    /// The face item `i` was laid out resting on, when not its bottom.
+    #[must_use]
+    pub(crate) fn chart(&self, i: usize) -> Option<BottomFace> {
+        self.rebased.iter().find(|c| c.0 == i).map(|c| c.1)
+    }
+
+    /// This state with the items `changed` names (by index) re-based onto
+    /// the given faces, as the given copies at the given bottom planes
+    /// `(a, b, e)` ([`crate::rebase`]). The rows it keeps are the other
+    /// items': a re-based item's corners and faces are another box's.
+    #[must_use]
+    pub(crate) fn with_rebased(&self, changed: &[(usize, BottomFace, Item, Theta)]) -> Self {
+        let mut s = self.clone();
+        for (i, face, item, th) in changed {
+            s.rebased.retain(|c| c.0 != *i);
+            s.rebased.push((*i, *face, item.clone()));
+            s.th[*i] = *th;
+        }
+        s.rebased.sort_by_key(|c| c.0);
+        let is_changed = |i: usize| changed.iter().any(|c| c.0 == i);
+        s.active.retain(|&(kind, up)| {
+            !is_changed(up)
+                && match kind {
+                    RowKind::Pair { below, .. } | RowKind::Side { below, .. } => !is_changed(below),
+                    RowKind::Table(_) | RowKind::Bound(_) => true,
+                }
+        });
+        s
+    }
+
+    /// This state as one run of the SLP sees it: the re-based items in
+    /// their copies' place.
+    fn as_run(&self) -> Self {
+        let mut s = self.clone();
+        for (i, _, item) in std::mem::take(&mut s.rebased) {
+            if let Some(slot) = s.items.get_mut(i) {
+                *slot = item;
+            }
+        }
+        s
+    }
 }
 
 /// The parameters θ = (a, b, e) of one item.
-type Theta = [f64; 3];
+pub(crate) type Theta = [f64; 3];
 
 fn plane_of(item: &Item, th: Theta) -> Plane {
     let n = Vec3::new(-th[0], 1.0, -th[1]).normalize_or(Vec3::Y);
@@ -1753,6 +1822,36 @@ pub fn layout_believable_from(
     config: &Config,
     start: Option<&PileState>,
 ) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
+    // The shared items the state re-based onto another face are laid out
+    // as their re-based copies, and their poses mapped back (`rebase`).
+    let reused = start.map_or(0, |s| s.shared_prefix(items));
+    let charts: Vec<(usize, BottomFace, Item)> =
+        start.map(|s| s.rebased.iter().filter(|c| c.0 < reused).cloned().collect()).unwrap_or_default();
+    if charts.is_empty() {
+        return layout_charted(items, config, start);
+    }
+    let mut moved = items.to_vec();
+    for (i, _, item) in &charts {
+        moved[*i] = item.clone();
+    }
+    let run_start = start.map(PileState::as_run);
+    let (mut poses, forces, mut report, mut state) = layout_charted(&moved, config, run_start.as_ref());
+    for (i, face, _) in &charts {
+        poses[*i] = face.to_item_pose(poses[*i]);
+    }
+    report.rebased = charts.len() as u32;
+    state.items = items.to_vec();
+    state.rebased = charts;
+    (poses, forces, report, state)
+}
+
+/// [`layout_believable_from`] for items as they are laid out (a re-based
+/// item as its copy).
+fn layout_charted(
+    items: &[Item],
+    config: &Config,
+    start: Option<&PileState>,
+) -> (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState) {
     // Feature rows in every pile (module doc, Rows between cards; since
     // session 20 in piles with thick items too).
     let first = run(items, config, start, true, RowModel::Features);
@@ -2154,6 +2253,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     }
     let state_of = |th: &[Theta], forces: &[(usize, f64)], rows: &[PileRow], kinds: &[RowKind]| PileState {
         items: items.to_vec(),
+        rebased: Vec::new(),
         th: th.to_vec(),
         active: forces.iter().filter(|&&(id, _)| id < rows.len()).map(|&(id, _)| (kinds[id], rows[id].up)).collect(),
     };
@@ -2179,7 +2279,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         move_vertically(items, &mut th, |poses| {
             settle_down(items, poses, config.spatial_index);
         });
-        let from = PileState { items: items.to_vec(), th, active: Vec::new() };
+        let from = PileState { items: items.to_vec(), rebased: Vec::new(), th, active: Vec::new() };
         let mut again = run(items, config, Some(&from), false, model);
         again.report.reused = report.reused;
         again.report.iterations += report.iterations;

@@ -441,7 +441,7 @@ pub fn write_layout(pile: &Pile, layout: &Layout) -> String {
 /// "report": { "iterations": 3, "converged": true, "optimal": true,
 ///             "pivots": 145, "rows": 2226, "max_lift_m": 8.6e-11,
 ///             "max_settle_m": 0, "unsettled": 0, "restarted": false,
-///             "past_friction": ["QS"], "unbalanced": [] }
+///             "rebased": 0, "past_friction": ["QS"], "unbalanced": [] }
 /// ```
 ///
 /// (the fields of [`crate::believable::BelievableReport`], lengths in metres, and the
@@ -465,7 +465,7 @@ pub fn write_layout_with(pile: &Pile, layout: &Layout, contacts: bool) -> String
         num(&mut out, r.max_lift);
         out.push_str(",\"max_settle_m\":");
         num(&mut out, r.max_settle);
-        let _ = write!(out, ",\"unsettled\":{},\"restarted\":{}", r.unsettled, r.restarted);
+        let _ = write!(out, ",\"unsettled\":{},\"restarted\":{},\"rebased\":{}", r.unsettled, r.restarted, r.rebased);
         for (name, list) in [("past_friction", &layout.past_friction), ("unbalanced", &layout.unbalanced)] {
             let _ = write!(out, ",\"{name}\":[");
             for (k, &i) in list.iter().enumerate() {

@@ -7,13 +7,14 @@
 //! effective centre, and the pose that sits the item's bottom face on that
 //! plane.
 
-use crate::believable::{layout_believable_from, BelievableReport, ContactForce, PileState};
+use crate::believable::{is_thin, layout_believable_from, BelievableReport, ContactForce, PileState};
 use crate::error::Error;
 use crate::friction::{certify, FrictionCertificate};
 use crate::geom::{Plane, Pose2, Pose3, Quat, Vec2, Vec3};
 use crate::item::{Item, Pile};
 use crate::mass::{footprint_polygon, load_centers, seed_centers_of_mass, SeedMassParams};
 use crate::polygon::ConvexPolygon;
+use crate::rebase::BottomFace;
 use crate::spatial::Grid;
 use crate::support::{BoundedConvexHull, Support, SupportSearch};
 
@@ -239,8 +240,10 @@ pub fn layout_pile_from(previous: Option<&Layout>, pile: &Pile, config: &Config)
             let items = pile.items();
             let start = previous.and_then(|p| p.state.as_ref());
             let (poses, contacts, report, state) = layout_believable_from(items, config, start);
-            let FrictionCertificate { past_friction, unbalanced, .. } =
-                certify(items, &poses, &contacts, config.friction);
+            let cert = certify(items, &poses, &contacts, config.friction);
+            let ((poses, contacts, report, state), cert) =
+                rebase_tipped(items, config, (poses, contacts, report, state), cert);
+            let FrictionCertificate { past_friction, unbalanced, .. } = cert;
             let items = items
                 .iter()
                 .zip(poses)
@@ -409,3 +412,47 @@ fn layout_seed(items: &[Item], config: &Config) -> Layout {
 }
 
 const TABLE_SEARCH: SupportSearch = SupportSearch { support: Support::Table, steps: 0, passes: 0, converged: true };
+
+/// One believable layout's output: poses, contacts, report and state.
+type Believable = (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState);
+
+/// Lays the pile out once more where the certificate lists a box that
+/// tipped over (past [`REBASE_MIN_TILT`](crate::rebase::REBASE_MIN_TILT)),
+/// with that box re-based onto the face it faces down with
+/// ([`crate::rebase`]), starting from where the first layout left every
+/// item; keeps that layout when its certificate lists fewer items
+/// (unbalanced first, then past friction).
+fn rebase_tipped(
+    items: &[Item],
+    config: &Config,
+    first: Believable,
+    cert: FrictionCertificate,
+) -> (Believable, FrictionCertificate) {
+    let mut listed: Vec<usize> = cert.unbalanced.iter().chain(&cert.past_friction).copied().collect();
+    listed.sort_unstable();
+    listed.dedup();
+    let changed: Vec<(usize, BottomFace, Item, [f64; 3])> = listed
+        .into_iter()
+        .filter(|&i| !is_thin(&items[i]))
+        .filter_map(|i| {
+            let face = BottomFace::tipped(first.0[i]).filter(|&f| first.3.chart(i) != Some(f))?;
+            let (item, th) = face.rebased(&items[i], first.0[i])?;
+            Some((i, face, item, th))
+        })
+        .collect();
+    if changed.is_empty() {
+        return (first, cert);
+    }
+    let start = first.3.with_rebased(&changed);
+    let (poses, contacts, mut report, state) = layout_believable_from(items, config, Some(&start));
+    let second = certify(items, &poses, &contacts, config.friction);
+    let size = |c: &FrictionCertificate| (c.unbalanced.len(), c.past_friction.len());
+    if size(&second) < size(&cert) {
+        report.iterations += first.2.iterations;
+        report.pivots = report.pivots.saturating_add(first.2.pivots);
+        report.reused = first.2.reused;
+        ((poses, contacts, report, state), second)
+    } else {
+        (first, cert)
+    }
+}

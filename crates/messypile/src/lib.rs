@@ -41,6 +41,7 @@
 //! | [`pile_lp`] | the structured active-set LP solver of the pile |
 //! | [`simplex`] | the exact three-variable LP (one item's support plane) |
 //! | [`friction`] | which items friction holds: a certificate from the exact contacts |
+//! | [`rebase`] | which face a box rests on: re-basing one that tipped over |
 //! | [`dense_lp`] | a small dense LP with two objectives in order (the certificate's) |
 //! | [`spatial`] | broad phase: which items can overlap (sort and sweep) |
 //! | [`mass`] | the seed's effective centres of mass |
@@ -71,6 +72,7 @@ pub mod mass;
 pub mod pile_lp;
 pub mod polygon;
 pub mod predicates;
+pub mod rebase;
 pub mod scene;
 pub mod simplex;
 pub mod spatial;

@@ -9,7 +9,7 @@ use messypile::check::{measure, CONTACT_TOLERANCE_M};
 use messypile::equilibrium::{equilibrium, equilibrium_holding, EquilibriumParams};
 use messypile::layout::seed_support_hull;
 use messypile::simplex::solve_lp3;
-use messypile::{layout, poker_card_box, Box3, Config, Family, Item, Mode, Pose2, Pose3, Support};
+use messypile::{layout, layout_from, poker_card_box, Box3, Config, Family, Item, Mode, Pose2, Pose3, Support};
 use proptest::prelude::*;
 
 struct Verdict {
@@ -684,6 +684,40 @@ fn thick_52_report_pile_2_rests_token_23_alone_where_it_lands() {
     }
     assert!(pressed_on(&out, 23, 10) > 0, "token 23's contacts: {:?}", out.items[23].contacts);
     assert!(poses[23].tilt() < 2f64.to_radians(), "token 23 tilted {}°", poses[23].tilt().to_degrees());
+}
+
+#[test]
+fn thick_52_report_pile_24_lays_die_28_on_its_side() {
+    // `messypile report`'s thick pile of 52 with k = 24: die 28 tipped over
+    // its edge to 88.1° on the table and stayed there, on two contacts
+    // along that edge with its centre of mass past it (its imbalance 0.56
+    // of its weight), listed unbalanced: a bottom plane reaches 90° only at
+    // infinite slope, and the trust regions grow the slope by bounded
+    // steps. Re-based onto the face that faces down (`rebase`), it lies on
+    // that face, 90° from where it started, in equilibrium.
+    let (items, out) = report_layout(Family::Thick, 52, 24, &[(28, "die28")]);
+    assert!(
+        !out.unbalanced.contains(&28) && !out.past_friction.contains(&28),
+        "{:?} {:?}",
+        out.unbalanced,
+        out.past_friction
+    );
+    let report = out.report.clone().unwrap();
+    assert!(report.rebased >= 1, "{report:?}");
+    let poses: Vec<Pose3> = out.poses().collect();
+    let tilt = poses[28].tilt().to_degrees();
+    assert!((tilt - 90.0).abs() < 0.5, "die 28 tilted {tilt}°");
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
+    assert!(!e.not_in_equilibrium.contains(&28), "{:?}", e.not_in_equilibrium);
+    // Laid out again from its own state, the die stays re-based and every
+    // item is reused.
+    let again = layout_from(&out, items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let r = again.report.clone().unwrap();
+    assert_eq!((r.reused, r.rebased), (52, report.rebased), "{r:?}");
+    let tilt = again.items[28].pose.tilt().to_degrees();
+    assert!((tilt - 90.0).abs() < 0.5, "die 28 tilted {tilt}° laid out again");
 }
 
 #[test]
