@@ -354,21 +354,36 @@
 //! before the rest alone's overhang test), mixed 200 2 of 20 301; none
 //! between 1 and 10 µm, none on piles of cards.
 //!
-//! **Tipped boxes.** An item's bottom plane reaches 90° of tilt only at
-//! infinite slope, so a die that tips over its edge stalls a degree or two
-//! short of lying on its side, on two contacts along the edge with its
-//! centre of mass past it (the report's thick piles of 52, session 21: 9
-//! of the 33 items the certificate listed unbalanced were dice at
-//! 87.7–88.5°). Where the certificate ([`crate::friction`]) lists a box
-//! tilted past [`crate::rebase::REBASE_MIN_TILT`], the layout
+//! **A second layout.** Where the friction certificate
+//! ([`crate::friction`]) lists items the layout could not rest, the layout
 //! ([`crate::layout_pile`]) lays the pile out once more, from the state
-//! this one left, with that box re-based onto the face it faces down with
-//! ([`crate::rebase`]), and keeps whichever layout's certificate lists
-//! fewer items ([`BelievableReport::rebased`]). The state remembers the
-//! face ([`PileState`]), so a layout from it rests the box on that face
-//! again. Measured over the report's seeds (session 22, out with the
-//! reported ones held): thick 52 39 → 30, thick 100 101 → 74, thick 200
-//! 136 → 104; mixed piles unchanged (18 at 200).
+//! this one left, in two cases, and keeps whichever layout's certificate
+//! lists fewer items:
+//!
+//! * *Tipped boxes.* An item's bottom plane reaches 90° of tilt only at
+//!   infinite slope, so a die that tips over its edge stalls a degree or
+//!   two short of lying on its side, on two contacts along the edge with
+//!   its centre of mass past it (the report's thick piles of 52, session
+//!   21: 9 of the 33 items the certificate listed unbalanced were dice at
+//!   87.7–88.5°). A listed box tilted past
+//!   [`crate::rebase::REBASE_MIN_TILT`] is re-based onto the face it faces
+//!   down with ([`crate::rebase`], [`BelievableReport::rebased`]); the
+//!   state remembers the face ([`PileState`]), so a layout from it rests
+//!   the box on that face again.
+//! * *The round bound.* A pile with a thick item whose SLP ended at
+//!   [`Config::max_iterations`](crate::Config) with items listed
+//!   unbalanced goes on from where it stopped (the report's thick pile of
+//!   52, k = 33: a tower 130 mm high with 20 items held, 14 out; it
+//!   converges in 40 more rounds with none). Not a pile of cards alone,
+//!   whose listed items are mostly the certificate's false alarms (fans of
+//!   200: 82 listed, all standing) and which has a second run of its own
+//!   (Rows between cards, below).
+//!
+//! Measured over the report's seeds (session 22, out with the reported
+//! ones held): thick 10 5 → 2, thick 52 39 → 30 → 16 (re-basing, then
+//! going on), thick 100 101 → 74 → 72, thick 200 136 → 104 → 104; mixed
+//! piles as before (18 at 200). The cost is a second layout where it runs:
+//! thick piles of 100, median 2.1 × (BENCHMARKS.md).
 //!
 //! **Rows between cards.** In a pile of cards alone (every item thin,
 //! [`THIN_ITEM_RATIO`]; since session 20 in every pile, below) a row of

@@ -242,7 +242,7 @@ pub fn layout_pile_from(previous: Option<&Layout>, pile: &Pile, config: &Config)
             let (poses, contacts, report, state) = layout_believable_from(items, config, start);
             let cert = certify(items, &poses, &contacts, config.friction);
             let ((poses, contacts, report, state), cert) =
-                rebase_tipped(items, config, (poses, contacts, report, state), cert);
+                lay_out_again(items, config, (poses, contacts, report, state), cert);
             let FrictionCertificate { past_friction, unbalanced, .. } = cert;
             let items = items
                 .iter()
@@ -416,13 +416,21 @@ const TABLE_SEARCH: SupportSearch = SupportSearch { support: Support::Table, ste
 /// One believable layout's output: poses, contacts, report and state.
 type Believable = (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState);
 
-/// Lays the pile out once more where the certificate lists a box that
-/// tipped over (past [`REBASE_MIN_TILT`](crate::rebase::REBASE_MIN_TILT)),
-/// with that box re-based onto the face it faces down with
-/// ([`crate::rebase`]), starting from where the first layout left every
-/// item; keeps that layout when its certificate lists fewer items
+/// Lays the pile out once more, from the state the first layout left,
+/// where its certificate lists items it could not rest and a second
+/// layout can do better (`believable.rs`, module doc, A second layout):
+///
+/// * a box tipped past [`REBASE_MIN_TILT`](crate::rebase::REBASE_MIN_TILT)
+///   that the certificate lists is re-based onto the face it faces down
+///   with ([`crate::rebase`]);
+/// * a pile with a thick item whose SLP ended at its round bound with items
+///   listed unbalanced goes on from where it stopped (a pile of cards alone
+///   is not: its listed items are the certificate's false alarms, fans of
+///   200 listing 82 that all stand, and it has a second run of its own).
+///
+/// The second layout is kept when its certificate lists fewer items
 /// (unbalanced first, then past friction).
-fn rebase_tipped(
+fn lay_out_again(
     items: &[Item],
     config: &Config,
     first: Believable,
@@ -440,7 +448,8 @@ fn rebase_tipped(
             Some((i, face, item, th))
         })
         .collect();
-    if changed.is_empty() {
+    let go_on = !first.2.converged && !cert.unbalanced.is_empty() && !items.iter().all(is_thin);
+    if changed.is_empty() && !go_on {
         return (first, cert);
     }
     let start = first.3.with_rebased(&changed);

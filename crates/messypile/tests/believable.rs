@@ -721,6 +721,27 @@ fn thick_52_report_pile_24_lays_die_28_on_its_side() {
 }
 
 #[test]
+fn thick_52_report_pile_33_goes_on_past_its_round_bound() {
+    // `messypile report`'s thick pile of 52 with k = 33: a tower some
+    // 130 mm high whose SLP ended at its round bound (24 rounds and 2
+    // closing ones) with 20 items held by their trust bounds; tile 1 bore
+    // the whole tower on one corner of tile 0 (a force of 134.8 times a
+    // unit mass), and 14 items were out of equilibrium with the ones
+    // reported past friction held, 5 listed unbalanced. Laid out once more
+    // from the state it stopped in (module doc, A second layout), it
+    // converges with nothing held and nothing unbalanced.
+    let (items, out) = report_layout(Family::Thick, 52, 33, &[(0, "tile0"), (1, "tile1")]);
+    let r = out.report.clone().unwrap();
+    assert!(r.converged && r.unsettled == 0 && r.iterations > 26, "{r:?}");
+    assert!(out.unbalanced.is_empty(), "{:?}", out.unbalanced);
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
+    assert!(e.not_in_equilibrium.is_empty(), "{:?}", e.not_in_equilibrium);
+}
+
+#[test]
 fn thick_10_report_pile_22_follows_a_dies_top_edge_as_it_tips() {
     // `messypile report`'s thick pile of 10 with k = 22: die 4, tilted 8°,
     // under card 5, tilted 15°. The die's top edge moves sideways as it
