@@ -41,9 +41,11 @@ test('the module speaks the ABI this package was built for', () => {
 });
 
 test('a thick pile lists the items past friction and the unbalanced ones as the native layout does', () => {
-  // Thick family, 10 items, seed 109: the eight of spades past friction,
-  // the nine unbalanced (seed 10 until session 21, whose pile now stands).
-  const sceneJson = native(['deal', '--family', 'thick', '--count', '10', '--seed', '109']);
+  // Thick family, 10 items, seed 156: die 8 past friction, the four of
+  // spades unbalanced (seed 10 until session 21, whose pile now stands;
+  // seed 109 until session 22, whose nine of spades now stands once its
+  // layout goes on past the round bound).
+  const sceneJson = native(['deal', '--family', 'thick', '--count', '10', '--seed', '156']);
   const nat = JSON.parse(native(['layout'], sceneJson));
   // With their masses (cards 1.8, tiles 12, ...): the loads decide who stands.
   const items = JSON.parse(sceneJson).items;
