@@ -428,14 +428,56 @@ type Believable = (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileSta
 ///   is not: its listed items are the certificate's false alarms, fans of
 ///   200 listing 82 that all stand, and it has a second run of its own).
 ///
-/// The second layout is kept when its certificate lists fewer items
-/// (unbalanced first, then past friction).
+/// A layout is kept when its certificate lists fewer items (unbalanced
+/// first, then past friction) than the best so far, and the next one
+/// starts from it, at most [`MAX_LAYOUTS_AGAIN`] in all.
 fn lay_out_again(
     items: &[Item],
     config: &Config,
     first: Believable,
     cert: FrictionCertificate,
 ) -> (Believable, FrictionCertificate) {
+    let (mut best, mut best_cert) = (first, cert);
+    for _ in 0..MAX_LAYOUTS_AGAIN {
+        let Some(next) = once_more(items, config, &best, &best_cert) else { break };
+        let size = |c: &FrictionCertificate| (c.unbalanced.len(), c.past_friction.len());
+        if size(&next.1) < size(&best_cert) {
+            let (mut b, c) = next;
+            b.2.iterations += best.2.iterations;
+            b.2.pivots = b.2.pivots.saturating_add(best.2.pivots);
+            b.2.reused = best.2.reused;
+            best = b;
+            best_cert = c;
+        } else {
+            break;
+        }
+    }
+    (best, best_cert)
+}
+
+/// Layouts a believable [`layout_pile`] runs at most after the first where
+/// the certificate lists items it could not rest (a tipped box to re-base,
+/// or an SLP that ended at its round bound: `believable.rs`, module doc, A
+/// second layout), each from the best so far while the last was better. Measured over the report's
+/// seeds (42 piles each; out with the reported ones held); the report's
+/// median layout times did not tell the three apart (thick 100:
+/// 1.2–1.5 s, beside other work):
+///
+/// | at most | thick 52 | thick 100 |
+/// |---|---|---|
+/// | 1 | 16 | 72 |
+/// | 2 | 16 | 62 |
+/// | 3 | 16 | 62 |
+pub const MAX_LAYOUTS_AGAIN: u32 = 2;
+
+/// The next layout [`lay_out_again`] tries from `first`, and its
+/// certificate: `None` when neither case applies.
+fn once_more(
+    items: &[Item],
+    config: &Config,
+    first: &Believable,
+    cert: &FrictionCertificate,
+) -> Option<(Believable, FrictionCertificate)> {
     let mut listed: Vec<usize> = cert.unbalanced.iter().chain(&cert.past_friction).copied().collect();
     listed.sort_unstable();
     listed.dedup();
@@ -450,18 +492,10 @@ fn lay_out_again(
         .collect();
     let go_on = !first.2.converged && !cert.unbalanced.is_empty() && !items.iter().all(is_thin);
     if changed.is_empty() && !go_on {
-        return (first, cert);
+        return None;
     }
     let start = first.3.with_rebased(&changed);
-    let (poses, contacts, mut report, state) = layout_believable_from(items, config, Some(&start));
+    let (poses, contacts, report, state) = layout_believable_from(items, config, Some(&start));
     let second = certify(items, &poses, &contacts, config.friction);
-    let size = |c: &FrictionCertificate| (c.unbalanced.len(), c.past_friction.len());
-    if size(&second) < size(&cert) {
-        report.iterations += first.2.iterations;
-        report.pivots = report.pivots.saturating_add(first.2.pivots);
-        report.reused = first.2.reused;
-        ((poses, contacts, report, state), second)
-    } else {
-        (first, cert)
-    }
+    Some(((poses, contacts, report, state), second))
 }
