@@ -358,7 +358,8 @@
 //! ([`crate::friction`]) lists items the layout could not rest, the layout
 //! ([`crate::layout_pile`]) lays the pile out once more, from the state
 //! this one left, in two cases, and keeps whichever layout's certificate
-//! lists fewer items:
+//! lists fewer items (and tries once more from it, at most
+//! [`crate::layout::MAX_LAYOUTS_AGAIN`] layouts after the first):
 //!
 //! * *Tipped boxes.* An item's bottom plane reaches 90° of tilt only at
 //!   infinite slope, so a die that tips over its edge stalls a degree or
@@ -380,10 +381,12 @@
 //!   (Rows between cards, below).
 //!
 //! Measured over the report's seeds (session 22, out with the reported
-//! ones held): thick 10 5 → 2, thick 52 39 → 30 → 16 (re-basing, then
-//! going on), thick 100 101 → 74 → 72, thick 200 136 → 104 → 104; mixed
-//! piles as before (18 at 200). The cost is a second layout where it runs:
-//! thick piles of 100, median 2.1 × (BENCHMARKS.md).
+//! ones held): thick 10 5 → 2, thick 52 39 → 30 → 16 → 16 (re-basing,
+//! then going on, then a second try), thick 100 101 → 74 → 72 → 62, thick
+//! 200 136 → 104 → 104 → 103; mixed piles as before (18 at 200). The cost
+//! is a layout more where one runs: thick piles of 100, median 2.1 ×
+//! (BENCHMARKS.md); the second try added 7 % to their total and 36 % to the
+//! thick 200 median.
 //!
 //! **Rows between cards.** In a pile of cards alone (every item thin,
 //! [`THIN_ITEM_RATIO`]; since session 20 in every pile, below) a row of
