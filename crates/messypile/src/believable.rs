@@ -649,11 +649,11 @@ pub struct BelievableReport {
     /// Items whose poses and supports were taken from a previous layout of
     /// the same pile ([`layout_believable_from`]; 0 from scratch).
     pub reused: usize,
-    /// Boxes that tipped over and were laid out once more resting on
-    /// another of their faces ([`crate::rebase`]; the layout
-    /// [`layout_pile`](crate::layout_pile) does this, not
-    /// [`layout_believable_from`]): 0 when none did, or when the pile laid
-    /// out so was not the better one.
+    /// Boxes laid out resting on another of their faces because they had
+    /// tipped over ([`crate::rebase`]): [`layout_pile`](crate::layout_pile)
+    /// decides which, and [`layout_believable_from`] counts those its start
+    /// state re-based. 0 when none, or when the pile laid out so was not
+    /// the better one.
     pub rebased: u32,
 }
 

@@ -458,10 +458,10 @@ fn lay_out_again(
 /// Layouts a believable [`layout_pile`] runs at most after the first where
 /// the certificate lists items it could not rest (a tipped box to re-base,
 /// or an SLP that ended at its round bound: `believable.rs`, module doc, A
-/// second layout), each from the best so far while the last was better. Measured over the report's
-/// seeds (42 piles each; out with the reported ones held); the report's
-/// median layout times did not tell the three apart (thick 100:
-/// 1.2–1.5 s, beside other work):
+/// second layout), each from the best so far while the last was better.
+/// Items out with the reported ones held, over the report's seeds (42
+/// piles each); the cost of the second try, alone with the other core
+/// idle: thick 100 +7 % in all, thick 200 median +36 % (BENCHMARKS.md):
 ///
 /// | at most | thick 52 | thick 100 |
 /// |---|---|---|
