@@ -466,7 +466,11 @@ pub fn measure(items: &[Item], poses: &[Pose3]) -> Measures {
     let mut m = Measures::default();
     let mut per = intersections(&b, poses, &mut m);
     // Drop: only boxes whose footprint bounds overlap and that reach below
-    // the falling box's top can stop it.
+    // the falling box's top can stop it, and one whose top lies `gap`
+    // below the falling box's bottom stops it no sooner than `gap` (so it
+    // cannot lower a drop already at most that: the minimum is the same,
+    // and a stack of cards, every one over every other, is not quadratic
+    // in `drop_onto`; `settle_down` in `believable` prunes alike).
     let bounds: Vec<(Vec3, Vec3)> = b.iter().map(Obb::aabb).collect();
     let mut order: Vec<usize> = (0..b.len()).collect();
     order.sort_by(|&i, &j| bounds[i].0.x.total_cmp(&bounds[j].0.x).then(i.cmp(&j)));
@@ -479,7 +483,8 @@ pub fn measure(items: &[Item], poses: &[Pose3]) -> Measures {
                 continue;
             }
             for (u, v) in [(i, j), (j, i)] {
-                if per[u].drop > 0.0 && bounds[v].0.y < bounds[u].1.y {
+                let (du, gap) = (per[u].drop, bounds[u].0.y - bounds[v].1.y);
+                if du > 0.0 && bounds[v].0.y < bounds[u].1.y && gap < du {
                     if let Some(t) = drop_onto(&b[u], &b[v]) {
                         per[u].drop = per[u].drop.min(t);
                     }

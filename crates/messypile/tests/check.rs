@@ -255,6 +255,51 @@ fn measures_do_not_depend_on_item_order() {
     assert_eq!(a, b);
 }
 
+/// Each item's drop by brute force: the least of its height and its drop
+/// onto every other box that reaches below its top (`drop_onto` takes the
+/// closed interval of touching, so a box resting on top of it would count
+/// as a drop of 0).
+fn brute_force_drops(items: &[Item], poses: &[Pose3]) -> Vec<f64> {
+    let b: Vec<Obb> = items.iter().zip(poses).map(|(it, &p)| Obb::new(it, p)).collect();
+    (0..b.len())
+        .map(|u| {
+            let mut d = b[u].lowest().max(0.0);
+            for v in (0..b.len()).filter(|&v| v != u && b[v].aabb().0.y < b[u].aabb().1.y) {
+                if let Some(t) = drop_onto(&b[u], &b[v]) {
+                    d = d.min(t);
+                }
+            }
+            d
+        })
+        .collect()
+}
+
+#[test]
+fn measured_drops_are_the_least_over_every_other_box() {
+    // Mode seed leaves items floating over thick ones (drops > 0 to find);
+    // a stack of cards lifted apart floats every card, each over all the
+    // others (the pruning by height in `measure` is what keeps it linear).
+    let mut scenes: Vec<(Vec<Item>, Vec<Pose3>)> = Vec::new();
+    for (family, n, seed) in [(Family::Thick, 40, 5), (Family::Mixed, 52, 2), (Family::Stack, 60, 1), (Family::Deal, 52, 3)] {
+        let items = family.generate(n, seed);
+        let out = layout(items.clone(), &Config::with_mode(Mode::Seed)).unwrap();
+        scenes.push((items, out.poses().collect()));
+    }
+    let cards: Vec<Item> = (0..30).map(|k| card(&format!("c{k}"))).collect();
+    let lifted: Vec<Pose3> = (0..30).map(|k| at(0.0, 0.001 * k as f64 + 0.0005, 0.0)).collect();
+    scenes.push((cards, lifted));
+    let mut floating = 0;
+    for (items, poses) in &scenes {
+        let m = measure(items, poses);
+        let brute = brute_force_drops(items, poses);
+        for (k, it) in m.items.iter().enumerate() {
+            assert_eq!(it.drop.to_bits(), brute[k].to_bits(), "item {k}: {} against {}", it.drop, brute[k]);
+        }
+        floating += m.floating;
+    }
+    assert!(floating >= 29, "the scenes float only {floating} items");
+}
+
 fn random_box() -> impl Strategy<Value = (Item, Pose3)> {
     (
         (0.002f64..0.05, 0.0003f64..0.03, 0.002f64..0.05),
