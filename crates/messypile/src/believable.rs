@@ -1622,9 +1622,11 @@ fn stepped(th: &[Theta], delta: &[Theta]) -> Vec<Theta> {
 /// per item serves both (BENCHMARKS.md, session 14).
 ///
 /// Round 0's cold start, at flat poses, costs ~10× less than a later one
-/// (a 1 000-card stack 26 and 351; the report's deal of 200 k = 23 160 and
-/// 1 731; its fan of 200 k = 9 397 and 4 640), so until a later cold start
-/// has been measured, round 0's measure counts [`WALK_FLAT_FACTOR`] times.
+/// (the report's deal of 200 k = 23 160 and 1 731; its fan of 200 k = 9
+/// 397 and 4 640; a 1 000-card stack's 26 and 351 until session 23, whose
+/// later cold starts foresee the loads as round 0's does: 21 and 23), so
+/// until a later cold start has been measured, round 0's measure counts
+/// [`WALK_FLAT_FACTOR`] times.
 pub const WALK_COLD_FACTOR: u32 = 1;
 
 /// How many times round 0's cold start (at flat poses) counts as the
@@ -1795,7 +1797,11 @@ fn solve_round(
             work: u64::from(work_per_row).saturating_mul(size),
             walk: cold.walk_budget(m),
         };
-        let cold_c: Vec<[f64; 3]> = if start.is_none() && cold.objective.len() == n && m.len() >= START_MIN_ITEMS {
+        // The foreseen loads also steer the cold start that an abandoned
+        // walk falls back to (before session 23 it started from the
+        // items' own objective: a 3 000-card stack's round 1 cold start
+        // took 1 065 exchanges, with the loads 106, as its round 0's 115).
+        let cold_c: Vec<[f64; 3]> = if cold.objective.len() == n && m.len() >= START_MIN_ITEMS {
             m.iter().map(|&i| cold.objective[i]).collect()
         } else {
             Vec::new()

@@ -847,3 +847,18 @@ fn friction_certificate_lists_every_item_the_exact_check_finds_out() {
         }
     }
 }
+
+#[test]
+fn stack_200_report_pile_0_falls_back_to_a_cold_start_that_foresees_the_loads() {
+    // `messypile report`'s stack of 200 with k = 0: round 1's warm start
+    // is infeasible far up the stack (the walk back to feasibility makes
+    // little headway on a stack: a 3 000-card stack's fell 10 956 → 10 509
+    // violated rows in 925 exchanges), so its walk is abandoned for a cold
+    // start. That cold start placed each card for its own weight and took
+    // 95 exchanges in all over the layout's two rounds; placing the cards
+    // for the loads foreseen on them, as round 0's cold start does, 36.
+    let (r, out_of_equilibrium) = report_pile(Family::Stack, 200, 0);
+    assert!(r.converged && r.optimal, "{r:?}");
+    assert!(r.pivots <= 50, "{} exchanges (95 when the fallback ignored the loads)", r.pivots);
+    assert!(out_of_equilibrium.is_empty(), "{out_of_equilibrium:?}");
+}
