@@ -135,6 +135,28 @@ pub const SAFE_REFACTOR_INTERVAL: usize = 16;
 pub const RESTORE_PIVOTS_PER_ITEM: u32 = 16;
 /// Size of the anti-degeneracy shift of the right-hand sides, metres.
 pub const DEGENERACY_SHIFT_M: f64 = 1e-12;
+
+/// A warm start's walk back to feasibility that, after `1 / WALK_HEADWAY_AT`
+/// of its exchange budget, violates as many rows as it started with is
+/// abandoned then for the cold start, not at the end of its budget. A
+/// stack of cards' walk makes no headway: its warm point is off where one
+/// low card's carried-over rows tilt it and every card above inherits the
+/// error (a 3 000-card stack's round 1 started with 10 956 rows violated,
+/// up to 3.1 m, and had 10 509 after 925 exchanges), while walks that
+/// finish fall fast well before half their budget (the report's fan of
+/// 200, k = 0: 2 988 rows at the start, 561 after 150 exchanges, none after
+/// 235 of 3 200). Measured (`examples/probe`-style counts over the
+/// report's seeds, exchanges before → after): stacks of 52 (42 piles)
+/// 1 173 → 1 093, of 200 (12) 556 → 448, a stack of 3 000 1 385 → 856;
+/// deals, fans and thick piles of 52 and 200, mixed of 100 and 200 the
+/// same layouts or within 1.3 % (mixed 52 23 383 → 23 616, thick 100
+/// 357 453 → 361 995), with the same items out of equilibrium with the
+/// reported ones held (thick 100: one item fewer listed unbalanced).
+/// Asking more, half the rows violated at the start by then, cut stacks
+/// of 200 to 325 but cost deals of 200 4 % more exchanges and mixed piles
+/// of 200 5 %, and moved thick piles of 200 (12 piles) from 31 items out
+/// with the reported ones held to 44.
+pub const WALK_HEADWAY_AT: u32 = 2;
 /// A direction's part on one item smaller than this fraction of its
 /// largest entry is rounding, and is dropped (dimensionless; see the ratio
 /// test in [`solve_pile_from`]).
@@ -1530,17 +1552,29 @@ fn restore_feasibility(
     let row_norm = row_norms(rows);
     let cvec: Vec<f64> = c.iter().flatten().copied().collect();
     let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let mut violated_at_start = usize::MAX;
     while spent.0 < budget.pivots && spent.1 < budget.work {
         // Entering: the most violated row (scaled by its coefficients).
         let mut enter: Option<(usize, f64)> = None;
+        let mut violated = 0usize;
         for (id, r) in rows.iter().enumerate() {
             if in_active[id] {
                 continue;
             }
             let v = (r.rhs - row_dot(r, &x)) / row_norm[id];
-            if v > FEASIBILITY_TOL_M && enter.is_none_or(|(_, best)| v > best) {
-                enter = Some((id, v));
+            if v > FEASIBILITY_TOL_M {
+                violated += 1;
+                if enter.is_none_or(|(_, best)| v > best) {
+                    enter = Some((id, v));
+                }
             }
+        }
+        // A walk half way through its budget that has not lowered the
+        // number of violated rows is not on its way (WALK_HEADWAY_AT).
+        if spent.0 == 0 {
+            violated_at_start = violated;
+        } else if spent.0 == budget.pivots / WALK_HEADWAY_AT && violated >= violated_at_start {
+            return None;
         }
         spent.1 = spent.1.saturating_add(rows.len() as u64 + n3 as u64 * (upd.len() as u64 + 4));
         let Some((r, _)) = enter else {

@@ -862,3 +862,16 @@ fn stack_200_report_pile_0_falls_back_to_a_cold_start_that_foresees_the_loads() 
     assert!(r.pivots <= 50, "{} exchanges (95 when the fallback ignored the loads)", r.pivots);
     assert!(out_of_equilibrium.is_empty(), "{out_of_equilibrium:?}");
 }
+
+#[test]
+fn stack_200_report_pile_2_abandons_a_walk_that_makes_no_headway() {
+    // `messypile report`'s stack of 200 with k = 2: round 1's walk back to
+    // feasibility from its warm start violated as many rows half way
+    // through its budget as at its start, and went on to the end of its
+    // budget before the cold start took over: 75 exchanges over the
+    // layout. Abandoned half way (`pile_lp::WALK_HEADWAY_AT`), 43.
+    let (r, out_of_equilibrium) = report_pile(Family::Stack, 200, 2);
+    assert!(r.converged && r.optimal, "{r:?}");
+    assert!(r.pivots <= 55, "{} exchanges (75 with the walk run to its budget)", r.pivots);
+    assert!(out_of_equilibrium.is_empty(), "{out_of_equilibrium:?}");
+}
