@@ -2,7 +2,8 @@
 //! Group `layout/<mode>/<family>/<N>`; `drop/<family>/{scratch,from-state}/<N>`
 //! (mode `believable`: the N items laid out from scratch, and the N-th
 //! dropped on the laid-out N − 1, from their state: `layout_pile_from`);
-//! `check/<N>`; `friction/<family>/<N>` (mode `believable`'s friction
+//! `check/measure/<N>` (a deal's seed layout), `check/measure-stack/<N>` (a
+//! stack's); `friction/<family>/<N>` (mode `believable`'s friction
 //! certificate alone, on the believable layout of the pile: its share of
 //! `layout/believable`).
 
@@ -73,6 +74,15 @@ fn checks(c: &mut Criterion) {
         let Ok(pile) = Pile::new(Family::Deal.generate(n, 1)) else { continue };
         let poses: Vec<Pose3> = layout_pile(&pile, &Config::with_mode(Mode::Seed)).poses().collect();
         group.bench_with_input(BenchmarkId::new("measure", n), &poses, |b, poses| {
+            b.iter(|| black_box(measure(pile.items(), black_box(poses))));
+        });
+    }
+    // A stack, every card over every other: the drop's pruning by height
+    // is what keeps it from being quadratic.
+    for n in [52usize, 1000] {
+        let Ok(pile) = Pile::new(Family::Stack.generate(n, 1)) else { continue };
+        let poses: Vec<Pose3> = layout_pile(&pile, &Config::with_mode(Mode::Seed)).poses().collect();
+        group.bench_with_input(BenchmarkId::new("measure-stack", n), &poses, |b, poses| {
             b.iter(|| black_box(measure(pile.items(), black_box(poses))));
         });
     }
