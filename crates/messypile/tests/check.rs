@@ -280,7 +280,9 @@ fn measured_drops_are_the_least_over_every_other_box() {
     // a stack of cards lifted apart floats every card, each over all the
     // others (the pruning by height in `measure` is what keeps it linear).
     let mut scenes: Vec<(Vec<Item>, Vec<Pose3>)> = Vec::new();
-    for (family, n, seed) in [(Family::Thick, 40, 5), (Family::Mixed, 52, 2), (Family::Stack, 60, 1), (Family::Deal, 52, 3)] {
+    for (family, n, seed) in
+        [(Family::Thick, 40, 5), (Family::Mixed, 52, 2), (Family::Stack, 60, 1), (Family::Deal, 52, 3)]
+    {
         let items = family.generate(n, seed);
         let out = layout(items.clone(), &Config::with_mode(Mode::Seed)).unwrap();
         scenes.push((items, out.poses().collect()));
