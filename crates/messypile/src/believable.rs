@@ -1645,6 +1645,20 @@ pub const WALK_COLD_FACTOR: u32 = 1;
 /// a scatter of 10 000 unchanged; thick 200 (34) 493 319 → 500 659.
 pub const WALK_FLAT_FACTOR: u32 = 8;
 
+/// A component whose round 0 ends with every slope below this
+/// (dimensionless; 0.06°) counts its round 0 cold start once, not
+/// [`WALK_FLAT_FACTOR`] times, as the measure of a later one: its optimum
+/// is as flat as the flat start, so later rounds start as near it and
+/// their cold starts cost as much (a squared stack of cards, whose round 0
+/// ends with slopes of ~1e-9: a 3 000-card stack's round 0 cold start 115
+/// exchanges, round 1's 106; its round 1 walk, budgeted at 8 × 115, ran to
+/// the end of it). Measured (exchanges over the report's seeds, the
+/// threshold at 0.01 for the sweep): stacks of 52 (42 piles) 1 093 → 988,
+/// of 200 (12) 448 → 222, a stack of 3 000 856 → 454; deals, fans,
+/// scatters, mixed and thick piles of 52 and 200 (mixed and thick of 100)
+/// the same layouts.
+pub const WALK_FLAT_OPTIMUM_SLOPE: f64 = 1e-3;
+
 /// Exchanges a warm start's walk may always take (so that a walk from a
 /// small component, whose cold start took none, is not abandoned at its
 /// first exchange).
@@ -1679,9 +1693,11 @@ impl ColdStart {
         (sum as u32).saturating_add(WALK_MIN_PIVOTS)
     }
 
-    /// Records that a cold start of the component `m` took `pivots`.
-    fn measured(&mut self, m: &[usize], pivots: u32) {
-        let factor = if self.flat { WALK_FLAT_FACTOR } else { WALK_COLD_FACTOR };
+    /// Records that a cold start of the component `m` took `pivots`;
+    /// `flat_optimum`: whether the round ended with every slope of `m`
+    /// below [`WALK_FLAT_OPTIMUM_SLOPE`].
+    fn measured(&mut self, m: &[usize], pivots: u32, flat_optimum: bool) {
+        let factor = if self.flat && !flat_optimum { WALK_FLAT_FACTOR } else { WALK_COLD_FACTOR };
         let per = f64::from(pivots) * f64::from(factor) / m.len() as f64;
         for &i in m {
             self.cost[i] = per;
@@ -1812,7 +1828,12 @@ fn solve_round(
                     delta[i] = s.x[k];
                 }
                 if s.cold {
-                    cold.measured(m, s.pivots.saturating_sub(s.walked));
+                    // The slopes the round ends at (`WALK_FLAT_OPTIMUM_SLOPE`).
+                    let slope = m
+                        .iter()
+                        .zip(&s.x)
+                        .fold(0.0f64, |t, (&i, d)| t.max((th[i][0] + d[0]).abs()).max((th[i][1] + d[1]).abs()));
+                    cold.measured(m, s.pivots.saturating_sub(s.walked), slope < WALK_FLAT_OPTIMUM_SLOPE);
                 }
                 forces.extend(s.active.iter().map(|&(lid, l)| (rows_of.of(root)[lid], l)));
                 pivots += s.pivots;

@@ -875,3 +875,16 @@ fn stack_200_report_pile_2_abandons_a_walk_that_makes_no_headway() {
     assert!(r.pivots <= 55, "{} exchanges (75 with the walk run to its budget)", r.pivots);
     assert!(out_of_equilibrium.is_empty(), "{out_of_equilibrium:?}");
 }
+
+#[test]
+fn stack_200_report_pile_1_budgets_its_walk_by_its_flat_round_0() {
+    // `messypile report`'s stack of 200 with k = 1: round 0 ends as flat as
+    // it starts (every slope far below 1e-3), so a later cold start costs
+    // what round 0's did, and round 1's walk, budgeted at 8 times that,
+    // ran to its end before starting cold: 66 exchanges over the layout.
+    // Budgeted at once that (`believable::WALK_FLAT_OPTIMUM_SLOPE`), 20.
+    let (r, out_of_equilibrium) = report_pile(Family::Stack, 200, 1);
+    assert!(r.converged && r.optimal, "{r:?}");
+    assert!(r.pivots <= 35, "{} exchanges (66 with round 0's cost counted 8 times)", r.pivots);
+    assert!(out_of_equilibrium.is_empty(), "{out_of_equilibrium:?}");
+}
