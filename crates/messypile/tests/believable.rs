@@ -848,6 +848,16 @@ fn friction_certificate_lists_every_item_the_exact_check_finds_out() {
     }
 }
 
+/// The report's stack of 200 with index `k` rests (converged, every LP
+/// solved, every card in equilibrium) in at most `most` LP exchanges;
+/// `before` says what it took before the change its test is named after.
+fn stack_200_rests_within(k: u64, most: u32, before: &str) {
+    let (r, out_of_equilibrium) = report_pile(Family::Stack, 200, k);
+    assert!(r.converged && r.optimal, "{r:?}");
+    assert!(r.pivots <= most, "{} exchanges ({before})", r.pivots);
+    assert!(out_of_equilibrium.is_empty(), "{out_of_equilibrium:?}");
+}
+
 #[test]
 fn stack_200_report_pile_0_falls_back_to_a_cold_start_that_foresees_the_loads() {
     // `messypile report`'s stack of 200 with k = 0: round 1's warm start
@@ -857,10 +867,7 @@ fn stack_200_report_pile_0_falls_back_to_a_cold_start_that_foresees_the_loads() 
     // start. That cold start placed each card for its own weight and took
     // 95 exchanges in all over the layout's two rounds; placing the cards
     // for the loads foreseen on them, as round 0's cold start does, 36.
-    let (r, out_of_equilibrium) = report_pile(Family::Stack, 200, 0);
-    assert!(r.converged && r.optimal, "{r:?}");
-    assert!(r.pivots <= 50, "{} exchanges (95 when the fallback ignored the loads)", r.pivots);
-    assert!(out_of_equilibrium.is_empty(), "{out_of_equilibrium:?}");
+    stack_200_rests_within(0, 50, "95 when the fallback ignored the loads");
 }
 
 #[test]
@@ -870,10 +877,7 @@ fn stack_200_report_pile_2_abandons_a_walk_that_makes_no_headway() {
     // through its budget as at its start, and went on to the end of its
     // budget before the cold start took over: 75 exchanges over the
     // layout. Abandoned half way (`pile_lp::WALK_HEADWAY_AT`), 43.
-    let (r, out_of_equilibrium) = report_pile(Family::Stack, 200, 2);
-    assert!(r.converged && r.optimal, "{r:?}");
-    assert!(r.pivots <= 55, "{} exchanges (75 with the walk run to its budget)", r.pivots);
-    assert!(out_of_equilibrium.is_empty(), "{out_of_equilibrium:?}");
+    stack_200_rests_within(2, 55, "75 with the walk run to its budget");
 }
 
 #[test]
@@ -883,8 +887,5 @@ fn stack_200_report_pile_1_budgets_its_walk_by_its_flat_round_0() {
     // what round 0's did, and round 1's walk, budgeted at 8 times that,
     // ran to its end before starting cold: 66 exchanges over the layout.
     // Budgeted at once that (`believable::WALK_FLAT_OPTIMUM_SLOPE`), 20.
-    let (r, out_of_equilibrium) = report_pile(Family::Stack, 200, 1);
-    assert!(r.converged && r.optimal, "{r:?}");
-    assert!(r.pivots <= 35, "{} exchanges (66 with round 0's cost counted 8 times)", r.pivots);
-    assert!(out_of_equilibrium.is_empty(), "{out_of_equilibrium:?}");
+    stack_200_rests_within(1, 35, "66 with round 0's cost counted 8 times");
 }
