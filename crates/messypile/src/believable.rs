@@ -615,7 +615,11 @@ pub struct ContactForce {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct BelievableReport {
     /// SLP rounds run (over both runs when the layout ran twice: module
-    /// doc, Rows between cards, and Restart).
+    /// doc, Rows between cards, and Restart). A pile of several clusters
+    /// ([`crate::clusters`]) lays each out apart: this is then the most
+    /// rounds any of them ran; `converged` and `optimal` hold for all of
+    /// them, `restarted` for any, `max_lift` and `max_settle` are the
+    /// largest, and the counts are sums.
     pub iterations: u32,
     /// Whether the poses stopped changing within the bound.
     pub converged: bool,
@@ -655,6 +659,34 @@ pub struct BelievableReport {
     /// state re-based. 0 when none, or when the pile laid out so was not
     /// the better one.
     pub rebased: u32,
+}
+
+impl BelievableReport {
+    /// The report of a pile laid out cluster by cluster
+    /// ([`crate::clusters`]), before any cluster is added: converged and
+    /// optimal, zero elsewhere.
+    #[must_use]
+    pub(crate) fn of_no_cluster() -> Self {
+        Self { converged: true, optimal: true, ..Self::default() }
+    }
+
+    /// Adds one cluster's report: the rounds of the slowest cluster (the
+    /// clusters run their rounds apart), whether all converged and ended
+    /// optimal and whether any restarted, the largest lift and settle, and
+    /// the sums of the rest.
+    pub(crate) fn add_cluster(&mut self, part: &Self) {
+        self.iterations = self.iterations.max(part.iterations);
+        self.converged &= part.converged;
+        self.pivots = self.pivots.saturating_add(part.pivots);
+        self.optimal &= part.optimal;
+        self.max_lift = self.max_lift.max(part.max_lift);
+        self.rows += part.rows;
+        self.max_settle = self.max_settle.max(part.max_settle);
+        self.unsettled = self.unsettled.saturating_add(part.unsettled);
+        self.restarted |= part.restarted;
+        self.reused += part.reused;
+        self.rebased = self.rebased.saturating_add(part.rebased);
+    }
 }
 
 /// What a believable layout leaves for the next layout of the same pile:
@@ -724,6 +756,48 @@ impl PileState {
                     RowKind::Table(_) | RowKind::Bound(_) => true,
                 }
         });
+        s
+    }
+
+    /// The part of this state a layout of `items`' cluster `members`
+    /// (ascending indices into `items`) starts from, in the cluster's own
+    /// indices: the shared items among the members (those of the longest
+    /// common prefix with `items`, so a prefix of the members) and the
+    /// rows between them. A row joining a member to an item outside the
+    /// cluster is dropped (none can exist: [`crate::clusters`]).
+    #[must_use]
+    pub(crate) fn restricted(&self, items: &[Item], members: &[usize]) -> Self {
+        let reused = self.shared_prefix(items);
+        let mut local = vec![usize::MAX; reused];
+        let mut kept = Vec::new();
+        for (k, &i) in members.iter().take_while(|&&i| i < reused).enumerate() {
+            local[i] = k;
+            kept.push(i);
+        }
+        let at = |i: usize| local.get(i).copied().filter(|&k| k != usize::MAX);
+        Self {
+            items: kept.iter().map(|&i| self.items[i].clone()).collect(),
+            rebased: self.rebased.iter().filter_map(|(i, face, item)| Some((at(*i)?, *face, item.clone()))).collect(),
+            th: kept.iter().map(|&i| self.th[i]).collect(),
+            active: self.active.iter().filter_map(|&(kind, up)| Some((kind.with_below(at)?, at(up)?))).collect(),
+        }
+    }
+
+    /// The state of a pile laid out cluster by cluster: `parts` pairs each
+    /// cluster's members (indices into `items`) with its layout's state.
+    #[must_use]
+    pub(crate) fn merged(items: &[Item], parts: Vec<(&[usize], Self)>) -> Self {
+        let mut s =
+            Self { items: items.to_vec(), rebased: Vec::new(), th: vec![[0.0; 3]; items.len()], active: Vec::new() };
+        for (members, part) in parts {
+            for (k, th) in part.th.iter().enumerate() {
+                s.th[members[k]] = *th;
+            }
+            s.rebased.extend(part.rebased.into_iter().map(|(k, face, item)| (members[k], face, item)));
+            let global = |k: usize| members.get(k).copied();
+            s.active.extend(part.active.iter().filter_map(|&(kind, up)| Some((kind.with_below(global)?, global(up)?))));
+        }
+        s.rebased.sort_by_key(|c| c.0);
         s
     }
 
@@ -1084,6 +1158,18 @@ enum RowKind {
         corners: (usize, usize),
         axis: Vec3,
     },
+}
+
+impl RowKind {
+    /// This kind with its item below renumbered by `map` (`None` when `map`
+    /// has no number for it).
+    fn with_below(self, map: impl Fn(usize) -> Option<usize>) -> Option<Self> {
+        Some(match self {
+            Self::Pair { below, point, faces } => Self::Pair { below: map(below)?, point, faces },
+            Self::Side { below, corners, axis } => Self::Side { below: map(below)?, corners, axis },
+            k @ (Self::Table(_) | Self::Bound(_)) => k,
+        })
+    }
 }
 
 /// A previous round's contact row is found again at the nearest corner of

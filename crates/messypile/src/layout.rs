@@ -8,6 +8,7 @@
 //! plane.
 
 use crate::believable::{is_thin, layout_believable_from, BelievableReport, ContactForce, PileState};
+use crate::clusters::{apart, clusters, clusters_brute_force};
 use crate::error::Error;
 use crate::friction::{certify, FrictionCertificate};
 use crate::geom::{Plane, Pose2, Pose3, Quat, Vec2, Vec3};
@@ -239,10 +240,7 @@ pub fn layout_pile_from(previous: Option<&Layout>, pile: &Pile, config: &Config)
         Mode::Believable => {
             let items = pile.items();
             let start = previous.and_then(|p| p.state.as_ref());
-            let (poses, contacts, report, state) = layout_believable_from(items, config, start);
-            let cert = certify(items, &poses, &contacts, config.friction);
-            let ((poses, contacts, report, state), cert) =
-                lay_out_again(items, config, (poses, contacts, report, state), cert);
+            let ((poses, contacts, report, state), cert) = lay_out_clusters(items, config, start);
             let FrictionCertificate { past_friction, unbalanced, .. } = cert;
             let items = items
                 .iter()
@@ -415,6 +413,59 @@ const TABLE_SEARCH: SupportSearch = SupportSearch { support: Support::Table, ste
 
 /// One believable layout's output: poses, contacts, report and state.
 type Believable = (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileState);
+
+/// Mode `believable` on a pile of one cluster or more
+/// ([`crate::clusters`]): each cluster laid out on its own
+/// ([`lay_out_whole`]) and the results put together in the pile's
+/// indices; the pile is laid out whole where the poses of two clusters
+/// come within [`CLUSTER_GAP_M`](crate::clusters::CLUSTER_GAP_M) of each
+/// other (only a re-based box can take an item out of its reach).
+fn lay_out_clusters(items: &[Item], config: &Config, start: Option<&PileState>) -> (Believable, FrictionCertificate) {
+    let found = if config.spatial_index { clusters(items) } else { clusters_brute_force(items) };
+    if found.len() <= 1 {
+        return lay_out_whole(items, config, start);
+    }
+    let n = items.len();
+    let mut cluster = vec![0usize; n];
+    let mut poses = vec![Pose3::new(Vec3::ZERO, Quat::IDENTITY); n];
+    let mut contacts = vec![Vec::new(); n];
+    let mut report = BelievableReport::of_no_cluster();
+    let mut cert = FrictionCertificate { past_friction: Vec::new(), unbalanced: Vec::new(), imbalance: vec![0.0; n] };
+    let mut states = Vec::with_capacity(found.len());
+    for (k, members) in found.iter().enumerate() {
+        let part: Vec<Item> = members.iter().map(|&i| items[i].clone()).collect();
+        let part_start = start.map(|s| s.restricted(items, members));
+        let ((p, c, r, s), pc) = lay_out_whole(&part, config, part_start.as_ref());
+        for (local, &i) in members.iter().enumerate() {
+            cluster[i] = k;
+            poses[i] = p[local];
+            cert.imbalance[i] = pc.imbalance[local];
+        }
+        for (local, forces) in c.into_iter().enumerate() {
+            contacts[members[local]] =
+                forces.into_iter().map(|f| ContactForce { below: f.below.map(|b| members[b]), ..f }).collect();
+        }
+        cert.past_friction.extend(pc.past_friction.iter().map(|&l| members[l]));
+        cert.unbalanced.extend(pc.unbalanced.iter().map(|&l| members[l]));
+        report.add_cluster(&r);
+        states.push((members, s));
+    }
+    if !apart(items, &poses, &cluster) {
+        return lay_out_whole(items, config, start);
+    }
+    cert.past_friction.sort_unstable();
+    cert.unbalanced.sort_unstable();
+    let state = PileState::merged(items, states);
+    ((poses, contacts, report, state), cert)
+}
+
+/// Mode `believable` on the pile as one: the layout, its certificate, and
+/// the layouts again that the certificate calls for ([`lay_out_again`]).
+fn lay_out_whole(items: &[Item], config: &Config, start: Option<&PileState>) -> (Believable, FrictionCertificate) {
+    let (poses, contacts, report, state) = layout_believable_from(items, config, start);
+    let cert = certify(items, &poses, &contacts, config.friction);
+    lay_out_again(items, config, (poses, contacts, report, state), cert)
+}
 
 /// Lays the pile out once more, from the state the first layout left,
 /// where its certificate lists items it could not rest and a second

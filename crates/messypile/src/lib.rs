@@ -44,6 +44,7 @@
 //! | [`rebase`] | which face a box rests on: re-basing one that tipped over |
 //! | [`dense_lp`] | a small dense LP with two objectives in order (the certificate's) |
 //! | [`spatial`] | broad phase: which items can overlap (sort and sweep) |
+//! | [`clusters`] | independent clusters: items that can never touch, laid out apart |
 //! | [`mass`] | the seed's effective centres of mass |
 //! | [`layout`](mod@layout) | the pile: items → 3D poses, per [`Mode`] |
 //! | [`item`] | `Item` and the validated `Pile` |
@@ -57,6 +58,7 @@
 pub mod arrange;
 pub mod believable;
 pub mod check;
+pub mod clusters;
 pub mod dense_lp;
 #[cfg(feature = "equilibrium")]
 pub mod equilibrium;

@@ -1,0 +1,135 @@
+//! Independent clusters (`messypile::clusters`): mode `believable` lays
+//! out each cluster of a pile on its own, so a cluster's layout does not
+//! depend on what else lies on the table — the same bits alone as in any
+//! pile, whatever lies far from it and wherever it comes in the order.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use messypile::check::measure;
+use messypile::clusters::clusters;
+use messypile::{layout, layout_from, Config, Family, Item, Layout, Mode, Pose2};
+
+fn believable() -> Config {
+    Config::with_mode(Mode::Believable)
+}
+
+/// Pose bits of the items `members` of `l`.
+fn pose_bits(l: &Layout, members: &[usize]) -> Vec<u64> {
+    members
+        .iter()
+        .flat_map(|&i| {
+            let p = l.items[i].pose;
+            let q = p.rotation.to_array();
+            [p.position.x, p.position.y, p.position.z, q[0], q[1], q[2], q[3]]
+        })
+        .map(f64::to_bits)
+        .collect()
+}
+
+/// Item `i`'s contact forces as bits, the item below renumbered by `to`.
+fn force_bits(l: &Layout, i: usize, to: impl Fn(usize) -> usize) -> Vec<(Option<usize>, [u64; 7])> {
+    l.items[i]
+        .contacts
+        .iter()
+        .map(|c| {
+            let v = [c.point.x, c.point.y, c.point.z, c.force, c.direction.x, c.direction.y, c.direction.z];
+            (c.below.map(&to), v.map(f64::to_bits))
+        })
+        .collect()
+}
+
+/// Every cluster of `items` laid out alone gives its members the poses,
+/// forces and friction lists they have in the layout of the whole pile.
+fn assert_clusters_lay_out_alone_as_in_the_pile(items: &[Item]) -> usize {
+    let whole = layout(items.to_vec(), &believable()).unwrap();
+    let found = clusters(items);
+    for members in found.iter() {
+        let alone = layout(members.iter().map(|&i| items[i].clone()).collect(), &believable()).unwrap();
+        let local: Vec<usize> = (0..members.len()).collect();
+        assert_eq!(pose_bits(&alone, &local), pose_bits(&whole, members), "cluster {members:?}");
+        for (k, &i) in members.iter().enumerate() {
+            assert_eq!(force_bits(&alone, k, |b| members[b]), force_bits(&whole, i, |b| b), "item {i}");
+        }
+        let listed = |l: &[usize]| l.iter().map(|&k| members[k]).collect::<Vec<_>>();
+        let mine = |l: &[usize]| l.iter().copied().filter(|i| members.contains(i)).collect::<Vec<_>>();
+        assert_eq!(listed(&alone.past_friction), mine(&whole.past_friction));
+        assert_eq!(listed(&alone.unbalanced), mine(&whole.unbalanced));
+    }
+    found.len()
+}
+
+#[test]
+fn each_cluster_of_a_scatter_lays_out_alone_to_the_same_bits() {
+    for seed in 1..4 {
+        let n = assert_clusters_lay_out_alone_as_in_the_pile(&Family::Scatter.generate(52, seed));
+        assert!(n > 10, "seed {seed}: {n} clusters");
+    }
+}
+
+#[test]
+fn a_thick_pile_of_two_clusters_lays_out_as_its_two_halves() {
+    // The corpus's thick pile of 7 (seed 2) and mixed pile of 2 (seed 1)
+    // have two clusters each.
+    assert_eq!(assert_clusters_lay_out_alone_as_in_the_pile(&Family::Thick.generate(7, 2)), 2);
+    assert_eq!(assert_clusters_lay_out_alone_as_in_the_pile(&Family::Mixed.generate(2, 1)), 2);
+}
+
+/// `pile` shifted by `dx` along x, its ids prefixed.
+fn shifted(pile: Vec<Item>, dx: f64) -> Vec<Item> {
+    pile.into_iter()
+        .map(|mut it| {
+            it.id = format!("far-{}", it.id);
+            it.pose = Pose2::new(it.pose.x + dx, it.pose.z, it.pose.yaw);
+            it
+        })
+        .collect()
+}
+
+#[test]
+fn another_pile_far_away_changes_nothing_in_this_one_before_or_after_it() {
+    // Two thick piles a metre apart; laid out as one LP, the SLP's steps
+    // were judged by their sum, and each pile's rejections shrank the
+    // other's trust regions.
+    let pile = Family::Thick.generate(20, 4);
+    let far = shifted(Family::Thick.generate(20, 5), 1.0);
+    let alone = layout(pile.clone(), &believable()).unwrap();
+    let all: Vec<usize> = (0..20).collect();
+    // Placed after it: the pile keeps its indices.
+    let mut after = pile.clone();
+    after.extend(far.iter().cloned());
+    let l = layout(after, &believable()).unwrap();
+    assert_eq!(pose_bits(&l, &all), pose_bits(&alone, &all));
+    let mine = |v: &[usize]| v.iter().copied().filter(|&i| i < 20).collect::<Vec<_>>();
+    assert_eq!(mine(&l.past_friction), alone.past_friction);
+    assert_eq!(mine(&l.unbalanced), alone.unbalanced);
+    // Placed before it: every index of the pile moves up by 20.
+    let mut before = far;
+    before.extend(pile);
+    let l = layout(before, &believable()).unwrap();
+    let up: Vec<usize> = (20..40).collect();
+    assert_eq!(pose_bits(&l, &up), pose_bits(&alone, &all));
+    for i in 0..20 {
+        assert_eq!(force_bits(&l, i + 20, |b| b - 20), force_bits(&alone, i, |b| b), "item {i}");
+    }
+    let theirs = |v: &[usize]| v.iter().filter(|&&i| i >= 20).map(|i| i - 20).collect::<Vec<_>>();
+    assert_eq!(theirs(&l.past_friction), alone.past_friction);
+    assert_eq!(theirs(&l.unbalanced), alone.unbalanced);
+}
+
+#[test]
+fn a_card_dropped_on_a_scatter_reuses_every_cluster() {
+    // A 40-card scatter, then a card dropped across item 7: its cluster
+    // takes the load, the others start from their own states.
+    let mut items = Family::Scatter.generate(40, 9);
+    let before = layout(items.clone(), &believable()).unwrap();
+    let p = items[7].pose;
+    items.push(Item::new("drop", Pose2::new(p.x + 0.02, p.z + 0.01, p.yaw + 0.4), messypile::poker_card_box()));
+    let after = layout_from(&before, items.clone(), &believable()).unwrap();
+    let r = after.report.clone().unwrap();
+    assert_eq!(r.reused, 40);
+    let poses: Vec<_> = after.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6, "penetration {}", m.max_penetration);
+    assert_eq!(m.floating, 0);
+    assert!(after.items[40].pose.position.y > 0.0003, "the dropped card lies on item 7");
+}
