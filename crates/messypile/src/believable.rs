@@ -1976,6 +1976,35 @@ pub fn layout_believable_from(
     (poses, forces, report, state)
 }
 
+/// An item alone in its cluster ([`crate::clusters`]), not re-based: it
+/// rests flat on its bottom face on the table, its weight a quarter on
+/// each bottom corner. That is the exact optimum of its LP (its centre of
+/// mass, the box's centre, lies over the bottom face's centre, so any tilt
+/// raises it) and the bilinear split of the weight balances every force
+/// and torque exactly, so no round needs to run. The LP itself would end
+/// there up to rounding (a poker card 0.7 pm high and tilted by 1e-11,
+/// its weight on two diagonal corners), at the fixed cost of a layout:
+/// about 17 µs, against the seed's 2 µs, for each of a 52-card scatter's
+/// lone cards. `reused`: whether a previous layout's state shares it.
+#[must_use]
+pub(crate) fn layout_alone(item: &Item, reused: bool) -> (Pose3, Vec<ContactForce>, BelievableReport, PileState) {
+    let th = [0.0; 3];
+    let pose = pose_of(item, th);
+    let quarter = 0.25 * item.mass;
+    let corners = item.bbox.corners();
+    let contacts = [0, 1, 4, 5]
+        .iter()
+        .map(|&c| {
+            let p = pose.transform_point(corners[c]);
+            ContactForce { below: None, point: Vec3::new(p.x, 0.0, p.z), force: quarter, direction: Vec3::Y }
+        })
+        .collect();
+    let report =
+        BelievableReport { converged: true, optimal: true, reused: usize::from(reused), ..BelievableReport::default() };
+    let state = PileState { items: vec![item.clone()], rebased: Vec::new(), th: vec![th], active: Vec::new() };
+    (pose, contacts, report, state)
+}
+
 /// [`layout_believable_from`] for items as they are laid out (a re-based
 /// item as its copy).
 fn layout_charted(

@@ -7,7 +7,7 @@
 //! effective centre, and the pose that sits the item's bottom face on that
 //! plane.
 
-use crate::believable::{is_thin, layout_believable_from, BelievableReport, ContactForce, PileState};
+use crate::believable::{is_thin, layout_alone, layout_believable_from, BelievableReport, ContactForce, PileState};
 use crate::clusters::{apart, clusters, clusters_brute_force};
 use crate::error::Error;
 use crate::friction::{certify, FrictionCertificate};
@@ -423,7 +423,10 @@ type Believable = (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileSta
 fn lay_out_clusters(items: &[Item], config: &Config, start: Option<&PileState>) -> (Believable, FrictionCertificate) {
     let found = if config.spatial_index { clusters(items) } else { clusters_brute_force(items) };
     if found.len() <= 1 {
-        return lay_out_whole(items, config, start);
+        return match found.iter().next() {
+            Some(all) => lay_out_cluster(items, all, config, start),
+            None => lay_out_whole(items, config, start),
+        };
     }
     let n = items.len();
     let mut cluster = vec![0usize; n];
@@ -433,9 +436,7 @@ fn lay_out_clusters(items: &[Item], config: &Config, start: Option<&PileState>) 
     let mut cert = FrictionCertificate { past_friction: Vec::new(), unbalanced: Vec::new(), imbalance: vec![0.0; n] };
     let mut states = Vec::with_capacity(found.len());
     for (k, members) in found.iter().enumerate() {
-        let part: Vec<Item> = members.iter().map(|&i| items[i].clone()).collect();
-        let part_start = start.map(|s| s.restricted(items, members));
-        let ((p, c, r, s), pc) = lay_out_whole(&part, config, part_start.as_ref());
+        let ((p, c, r, s), pc) = lay_out_cluster(items, members, config, start);
         for (local, &i) in members.iter().enumerate() {
             cluster[i] = k;
             poses[i] = p[local];
@@ -457,6 +458,33 @@ fn lay_out_clusters(items: &[Item], config: &Config, start: Option<&PileState>) 
     cert.unbalanced.sort_unstable();
     let state = PileState::merged(items, states);
     ((poses, contacts, report, state), cert)
+}
+
+/// Mode `believable` on the cluster `members` of `items` (all of them when
+/// `items` is one cluster), in the cluster's own indices: an item alone
+/// flat on the table
+/// ([`layout_alone`], unless the state had re-based it onto another face),
+/// any other cluster by [`lay_out_whole`].
+fn lay_out_cluster(
+    items: &[Item],
+    members: &[usize],
+    config: &Config,
+    start: Option<&PileState>,
+) -> (Believable, FrictionCertificate) {
+    if let [i] = *members {
+        let shared = start.is_some_and(|s| s.shared_prefix(items) > i);
+        if !(shared && start.is_some_and(|s| s.chart(i).is_some())) {
+            let (pose, contacts, report, state) = layout_alone(&items[i], shared);
+            let cert = FrictionCertificate { past_friction: Vec::new(), unbalanced: Vec::new(), imbalance: vec![0.0] };
+            return ((vec![pose], vec![contacts], report, state), cert);
+        }
+    }
+    if members.len() == items.len() {
+        return lay_out_whole(items, config, start);
+    }
+    let part: Vec<Item> = members.iter().map(|&i| items[i].clone()).collect();
+    let part_start = start.map(|s| s.restricted(items, members));
+    lay_out_whole(&part, config, part_start.as_ref())
 }
 
 /// Mode `believable` on the pile as one: the layout, its certificate, and

@@ -211,9 +211,10 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
-// Session 24: the clusters of a pile are laid out apart (`clusters`): the
-// scatters of 7 and 20, the thick pile of 7 and the mixed pile of 2 (was
-// 0x060a_c115_7fbb_a274).
+// Session 24: the clusters of a pile are laid out apart (`clusters`), an
+// item alone flat without an LP (`layout_alone`): the scatters of 7 and 20,
+// the thick pile of 7 and the mixed pile of 2 (was 0x060a_c115_7fbb_a274;
+// with the clusters alone, 0xea5f_fffb_b27a_f107).
 // Session 20: every pile's first run has feature rows (`pair_linear`),
 // thick items' included; piles with tiles, tokens or dice only (was
 // 0x1f05_18ec_3787_38a9).
@@ -241,7 +242,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0xea5f_fffb_b27a_f107;
+const BELIEVABLE_CORPUS_HASH: u64 = 0xaf52_911e_7628_705e;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the

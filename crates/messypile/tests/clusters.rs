@@ -5,9 +5,12 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use messypile::believable::layout_believable;
 use messypile::check::measure;
 use messypile::clusters::clusters;
-use messypile::{layout, layout_from, Config, Family, Item, Layout, Mode, Pose2};
+use messypile::equilibrium::{equilibrium, EquilibriumParams};
+use messypile::{layout, layout_from, Box3, Config, Family, Item, Layout, Mode, Pose2, Pose3, Quat, Vec3};
+use proptest::prelude::*;
 
 fn believable() -> Config {
     Config::with_mode(Mode::Believable)
@@ -132,4 +135,51 @@ fn a_card_dropped_on_a_scatter_reuses_every_cluster() {
     assert!(m.max_penetration <= 1e-6, "penetration {}", m.max_penetration);
     assert_eq!(m.floating, 0);
     assert!(after.items[40].pose.position.y > 0.0003, "the dropped card lies on item 7");
+}
+
+#[test]
+fn a_lone_card_rests_exactly_flat_with_a_quarter_of_its_weight_on_each_corner() {
+    let card = Item::new("AS", Pose2::new(0.3, -0.2, 0.7), messypile::poker_card_box()).with_mass(2.0);
+    let out = layout(vec![card.clone()], &believable()).unwrap();
+    let r = &out.items[0];
+    assert_eq!(r.pose.position, Vec3::new(0.3, 0.00015, -0.2));
+    assert_eq!(r.pose.rotation, Quat::from_yaw(0.7));
+    assert_eq!(r.contacts.len(), 4);
+    for c in &r.contacts {
+        assert_eq!((c.below, c.point.y, c.force, c.direction), (None, 0.0, 0.5, Vec3::Y));
+    }
+    let report = out.report.unwrap();
+    assert!(report.converged && report.optimal && report.iterations == 0, "{report:?}");
+    let poses: Vec<Pose3> = out.items.iter().map(|r| r.pose).collect();
+    assert!(equilibrium(&[card], &poses, EquilibriumParams::default()).not_in_equilibrium.is_empty());
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// An item alone is laid out flat without an LP; the SLP, run on it,
+    /// ends at the same pose up to its rounding, for any box (off-centre
+    /// too), yaw and mass.
+    #[test]
+    fn a_lone_item_rests_where_the_slp_would_put_it(
+        x in -1.0f64..1.0, z in -1.0f64..1.0, yaw in -4.0f64..4.0,
+        lo in prop::array::uniform3(-0.05f64..-0.001), hi in prop::array::uniform3(0.001f64..0.05),
+        dx in -0.03f64..0.03, mass in 0.1f64..50.0,
+    ) {
+        let bbox = Box3::new(Vec3::new(lo[0] + dx, lo[1], lo[2]), Vec3::new(hi[0] + dx, hi[1], hi[2]));
+        let item = Item::new("t", Pose2::new(x, z, yaw), bbox).with_mass(mass);
+        let fast = layout(vec![item.clone()], &believable()).unwrap();
+        let (slp, forces, _) = layout_believable(std::slice::from_ref(&item), &believable());
+        let (a, b) = (fast.items[0].pose, slp[0]);
+        prop_assert!((a.position - b.position).length() < 1e-9, "{a:?} against {b:?}");
+        let q = |p: Pose3| p.rotation.to_array();
+        for (u, v) in q(a).iter().zip(q(b)) {
+            prop_assert!((u - v).abs() < 1e-9, "{a:?} against {b:?}");
+        }
+        let total = |f: &[messypile::believable::ContactForce]| f.iter().map(|c| c.force).sum::<f64>();
+        prop_assert!((total(&fast.items[0].contacts) - mass).abs() <= 1e-12 * mass);
+        prop_assert!((total(&forces[0]) - mass).abs() <= 1e-9 * mass);
+        let m = measure(&[item], &[a]);
+        prop_assert!(m.max_penetration == 0.0 && m.floating == 0, "{m:?}");
+    }
 }
