@@ -2309,7 +2309,15 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             th = cand;
             next = if last { NextRows::Build } else { NextRows::Candidate };
             current_merit = Some(cand_merit);
-            best = (cand_merit, th.clone(), forces.clone(), rows.clone(), kinds.clone());
+            // Into the last best's buffers (`clone_from`): a new copy each
+            // round freed the old one, and at a 200-card stack's size (its
+            // rows ~1 MB) every free went back to the system and every copy
+            // page-faulted its way in again.
+            best.0 = cand_merit;
+            best.1.clone_from(&th);
+            best.2.clone_from(&forces);
+            best.3.clone_from(&rows);
+            best.4.clone_from(&kinds);
             best_vertical = vertical;
             // The report describes the state returned: was its LP solved?
             report.optimal = round.optimal;
