@@ -126,6 +126,10 @@ struct Row {
     /// Of `not_eq_given_held`, those the layout lists unbalanced: the
     /// failures it knows of.
     unbalanced_out: usize,
+    /// Items the layout lists in neither list that are out of equilibrium
+    /// with every listed item held where it is (past friction and
+    /// unbalanced): what the layout accepted silently.
+    not_eq_unlisted: usize,
     tilts: Vec<f64>,
     times: Vec<f64>,
 }
@@ -155,9 +159,9 @@ pub fn run_report(plan: &ReportPlan) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | of them not reported past friction | out with those reported held | of those, out at μ = 1 000 | listed unbalanced / of them out | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
+        "| family | mode | items | piles | max penetration (µm) | below table (µm) | max drop (µm) | floating | out of equilibrium | of them not reported past friction | out with those reported held | of those, out at μ = 1 000 | listed unbalanced / of them out | out with every listed item held | tilt p50 (°) | tilt p95 (°) | tilt max (°) | layout time / pile (µs, median) |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut total_piles = 0usize;
     for &family in &plan.families {
         for &count in &plan.counts {
@@ -190,6 +194,16 @@ pub fn run_report(plan: &ReportPlan) -> String {
                     row.not_eq_given_held += held_out.len();
                     row.unbalanced += out.unbalanced.len();
                     row.unbalanced_out += held_out.iter().filter(|i| out.unbalanced.contains(i)).count();
+                    row.not_eq_unlisted += if out.unbalanced.is_empty() {
+                        held_out.len()
+                    } else {
+                        let mut listed: Vec<usize> = out.past_friction.iter().chain(&out.unbalanced).copied().collect();
+                        listed.sort_unstable();
+                        listed.dedup();
+                        equilibrium_holding(pile.items(), &poses, EquilibriumParams::default(), &listed)
+                            .not_in_equilibrium
+                            .len()
+                    };
                     if !held_out.is_empty() {
                         let unlimited =
                             EquilibriumParams { friction: UNLIMITED_FRICTION, ..EquilibriumParams::default() };
@@ -204,7 +218,7 @@ pub fn run_report(plan: &ReportPlan) -> String {
                 row.times.sort_by(f64::total_cmp);
                 let _ = writeln!(
                     s,
-                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {} | {} | {} / {} | {:.2} | {:.2} | {:.2} | {:.0} |",
+                    "| {family} | {mode} | {count} | {} | {} | {} | {} | {} / {} | {} / {} | {} | {} | {} | {} / {} | {} | {:.2} | {:.2} | {:.2} | {:.0} |",
                     row.piles,
                     fmt_um(row.max_pen),
                     fmt_um(row.max_below),
@@ -218,6 +232,7 @@ pub fn run_report(plan: &ReportPlan) -> String {
                     row.not_eq_any_friction,
                     row.unbalanced,
                     row.unbalanced_out,
+                    row.not_eq_unlisted,
                     percentile(&row.tilts, 0.5),
                     percentile(&row.tilts, 0.95),
                     row.tilts.last().copied().unwrap_or(0.0),

@@ -228,6 +228,13 @@ fn report_prints_a_row_per_family_count_and_mode() {
     let text = String::from_utf8(out.stdout).unwrap();
     let rows = text.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| family")).count();
     assert_eq!(rows, 6 * 2 * messypile::Mode::ALL.len(), "{text}");
+    // Every row has a cell under every heading.
+    let cells = |l: &str| l.matches('|').count();
+    let header = text.lines().find(|l| l.starts_with("| family")).unwrap();
+    assert!(header.contains("| out with every listed item held |"), "{header}");
+    for l in text.lines().filter(|l| l.starts_with('|')) {
+        assert_eq!(cells(l), cells(header), "{l}");
+    }
     // 6 families × 2 counts × 1 pile, each laid out in every mode.
     assert!(text.contains("\n12 piles per mode (24 layouts); seed 1."), "{text}");
 }

@@ -714,7 +714,18 @@ pub struct PileState {
     th: Vec<Theta>,
     /// The returned round's active rows: what each stands for and its item.
     active: Vec<(RowKind, usize)>,
+    /// The layout's configuration and its clusters ([`crate::clusters`]):
+    /// each cluster's members and report (set by
+    /// [`layout_pile_from`](crate::layout_pile_from); `None` in the part of
+    /// a state one cluster's layout starts from). A later layout with the
+    /// same configuration keeps a cluster that its items still form,
+    /// unchanged, as it was.
+    pub(crate) kept: Option<(Config, Vec<ClusterRecord>)>,
 }
+
+/// One cluster of a layout, as its state records it: its members
+/// (ascending) and its report.
+pub(crate) type ClusterRecord = (Vec<usize>, BelievableReport);
 
 impl PileState {
     /// The items it was computed for, in placement order.
@@ -759,36 +770,56 @@ impl PileState {
         s
     }
 
-    /// The part of this state a layout of `items`' cluster `members`
-    /// (ascending indices into `items`) starts from, in the cluster's own
-    /// indices: the shared items among the members (those of the longest
-    /// common prefix with `items`, so a prefix of the members) and the
-    /// rows between them. A row joining a member to an item outside the
-    /// cluster is dropped (none can exist: [`crate::clusters`]).
+    /// The parts of this state the layouts of `items`' clusters start
+    /// from (`clusters`: each cluster's members, ascending indices into
+    /// `items`), each in its cluster's own indices: the shared items among
+    /// its members (those of the longest common prefix with `items`, a
+    /// prefix of the members) and the rows between them. A row joining
+    /// two clusters is dropped (none can exist: [`crate::clusters`]). One
+    /// pass over the state, whatever the number of clusters.
     #[must_use]
-    pub(crate) fn restricted(&self, items: &[Item], members: &[usize]) -> Self {
+    pub(crate) fn split<'a>(&self, items: &[Item], clusters: impl Iterator<Item = &'a [usize]>) -> Vec<Self> {
         let reused = self.shared_prefix(items);
-        let mut local = vec![usize::MAX; reused];
-        let mut kept = Vec::new();
-        for (k, &i) in members.iter().take_while(|&&i| i < reused).enumerate() {
-            local[i] = k;
-            kept.push(i);
+        // Each shared item's cluster and index in it.
+        let mut at = vec![(usize::MAX, 0usize); reused];
+        let mut parts = Vec::new();
+        for (k, members) in clusters.enumerate() {
+            let mut part =
+                Self { items: Vec::new(), rebased: Vec::new(), th: Vec::new(), active: Vec::new(), kept: None };
+            for (local, &i) in members.iter().take_while(|&&i| i < reused).enumerate() {
+                at[i] = (k, local);
+                part.items.push(self.items[i].clone());
+                part.th.push(self.th[i]);
+            }
+            parts.push(part);
         }
-        let at = |i: usize| local.get(i).copied().filter(|&k| k != usize::MAX);
-        Self {
-            items: kept.iter().map(|&i| self.items[i].clone()).collect(),
-            rebased: self.rebased.iter().filter_map(|(i, face, item)| Some((at(*i)?, *face, item.clone()))).collect(),
-            th: kept.iter().map(|&i| self.th[i]).collect(),
-            active: self.active.iter().filter_map(|&(kind, up)| Some((kind.with_below(at)?, at(up)?))).collect(),
+        let place = |i: usize| at.get(i).copied().filter(|&(k, _)| k != usize::MAX);
+        for (i, face, item) in &self.rebased {
+            if let Some((k, local)) = place(*i) {
+                parts[k].rebased.push((local, *face, item.clone()));
+            }
         }
+        for &(kind, up) in &self.active {
+            let Some((k, local)) = place(up) else { continue };
+            let below = kind.with_below(|b| place(b).filter(|&(kb, _)| kb == k).map(|(_, l)| l));
+            if let Some(kind) = below {
+                parts[k].active.push((kind, local));
+            }
+        }
+        parts
     }
 
     /// The state of a pile laid out cluster by cluster: `parts` pairs each
     /// cluster's members (indices into `items`) with its layout's state.
     #[must_use]
     pub(crate) fn merged(items: &[Item], parts: Vec<(&[usize], Self)>) -> Self {
-        let mut s =
-            Self { items: items.to_vec(), rebased: Vec::new(), th: vec![[0.0; 3]; items.len()], active: Vec::new() };
+        let mut s = Self {
+            items: items.to_vec(),
+            rebased: Vec::new(),
+            th: vec![[0.0; 3]; items.len()],
+            active: Vec::new(),
+            kept: None,
+        };
         for (members, part) in parts {
             for (k, th) in part.th.iter().enumerate() {
                 s.th[members[k]] = *th;
@@ -2001,7 +2032,8 @@ pub(crate) fn layout_alone(item: &Item, reused: bool) -> (Pose3, Vec<ContactForc
         .collect();
     let report =
         BelievableReport { converged: true, optimal: true, reused: usize::from(reused), ..BelievableReport::default() };
-    let state = PileState { items: vec![item.clone()], rebased: Vec::new(), th: vec![th], active: Vec::new() };
+    let state =
+        PileState { items: vec![item.clone()], rebased: Vec::new(), th: vec![th], active: Vec::new(), kept: None };
     (pose, contacts, report, state)
 }
 
@@ -2424,6 +2456,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         rebased: Vec::new(),
         th: th.to_vec(),
         active: forces.iter().filter(|&&(id, _)| id < rows.len()).map(|&(id, _)| (kinds[id], rows[id].up)).collect(),
+        kept: None,
     };
     // A polished pile leaves its frictionless optimum (the poses and rows
     // before the polish): the next layout's plane phase starts at its own
@@ -2447,7 +2480,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         move_vertically(items, &mut th, |poses| {
             settle_down(items, poses, config.spatial_index);
         });
-        let from = PileState { items: items.to_vec(), rebased: Vec::new(), th, active: Vec::new() };
+        let from = PileState { items: items.to_vec(), rebased: Vec::new(), th, active: Vec::new(), kept: None };
         let mut again = run(items, config, Some(&from), false, model);
         again.report.reused = report.reused;
         again.report.iterations += report.iterations;

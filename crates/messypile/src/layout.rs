@@ -230,17 +230,19 @@ pub fn layout_pile(pile: &Pile, config: &Config) -> Layout {
 
 /// Lays out a validated pile, in mode `believable` starting from a previous
 /// layout's state ([`PileState`]) for the items the two share: the longest
-/// common prefix of their items (same id, 2D pose, box and mass). Mode
-/// `seed`, a previous layout of mode `seed`, or one sharing no item: the
-/// same as [`layout_pile`], bit for bit.
+/// common prefix of their items (same id, 2D pose, box and mass). A
+/// cluster ([`crate::clusters`]) of shared items that the previous layout
+/// had as it is, with the same configuration, is kept as that layout left
+/// it, bit for bit (no new item reaches it). Mode `seed`, a previous layout
+/// of mode `seed`, or one sharing no item: the same as [`layout_pile`], bit
+/// for bit.
 #[must_use]
 pub fn layout_pile_from(previous: Option<&Layout>, pile: &Pile, config: &Config) -> Layout {
     match config.mode {
         Mode::Seed => layout_seed(pile.items(), config),
         Mode::Believable => {
             let items = pile.items();
-            let start = previous.and_then(|p| p.state.as_ref());
-            let ((poses, contacts, report, state), cert) = lay_out_clusters(items, config, start);
+            let ((poses, contacts, report, state), cert) = lay_out_clusters(items, config, previous);
             let FrictionCertificate { past_friction, unbalanced, .. } = cert;
             let items = items
                 .iter()
@@ -416,18 +418,27 @@ type Believable = (Vec<Pose3>, Vec<Vec<ContactForce>>, BelievableReport, PileSta
 
 /// Mode `believable` on a pile of one cluster or more
 /// ([`crate::clusters`]): each cluster laid out on its own
-/// ([`lay_out_whole`]) and the results put together in the pile's
+/// ([`lay_out_cluster`]) and the results put together in the pile's
 /// indices; the pile is laid out whole where the poses of two clusters
 /// come within [`CLUSTER_GAP_M`](crate::clusters::CLUSTER_GAP_M) of each
-/// other (only a re-based box can take an item out of its reach).
-fn lay_out_clusters(items: &[Item], config: &Config, start: Option<&PileState>) -> (Believable, FrictionCertificate) {
+/// other (only a re-based box can take an item out of its reach). The
+/// state returned records the configuration and each cluster's members
+/// and report, for the clusters a later layout keeps.
+fn lay_out_clusters(items: &[Item], config: &Config, previous: Option<&Layout>) -> (Believable, FrictionCertificate) {
+    let start = previous.and_then(|p| p.state.as_ref());
     let found = if config.spatial_index { clusters(items) } else { clusters_brute_force(items) };
+    let whole = |start| {
+        let (mut out, cert) = lay_out_whole(items, config, start);
+        out.3.kept = Some((*config, vec![((0..items.len()).collect(), out.2.clone())]));
+        (out, cert)
+    };
     if found.len() <= 1 {
-        return match found.iter().next() {
-            Some(all) => lay_out_cluster(items, all, config, start),
-            None => lay_out_whole(items, config, start),
-        };
+        let Some(all) = found.iter().next() else { return whole(start) };
+        let (mut out, cert, record) = lay_out_cluster(items, all, config, previous, start);
+        out.3.kept = Some((*config, vec![(all.to_vec(), record)]));
+        return (out, cert);
     }
+    let parts = start.map(|s| s.split(items, found.iter()));
     let n = items.len();
     let mut cluster = vec![0usize; n];
     let mut poses = vec![Pose3::new(Vec3::ZERO, Quat::IDENTITY); n];
@@ -435,8 +446,10 @@ fn lay_out_clusters(items: &[Item], config: &Config, start: Option<&PileState>) 
     let mut report = BelievableReport::of_no_cluster();
     let mut cert = FrictionCertificate { past_friction: Vec::new(), unbalanced: Vec::new(), imbalance: vec![0.0; n] };
     let mut states = Vec::with_capacity(found.len());
+    let mut records = Vec::with_capacity(found.len());
     for (k, members) in found.iter().enumerate() {
-        let ((p, c, r, s), pc) = lay_out_cluster(items, members, config, start);
+        let part = parts.as_ref().map(|p| &p[k]);
+        let ((p, c, r, s), pc, record) = lay_out_cluster(items, members, config, previous, part);
         for (local, &i) in members.iter().enumerate() {
             cluster[i] = k;
             poses[i] = p[local];
@@ -449,42 +462,110 @@ fn lay_out_clusters(items: &[Item], config: &Config, start: Option<&PileState>) 
         cert.past_friction.extend(pc.past_friction.iter().map(|&l| members[l]));
         cert.unbalanced.extend(pc.unbalanced.iter().map(|&l| members[l]));
         report.add_cluster(&r);
+        records.push((members.to_vec(), record));
         states.push((members, s));
     }
     if !apart(items, &poses, &cluster) {
-        return lay_out_whole(items, config, start);
+        return whole(start);
     }
     cert.past_friction.sort_unstable();
     cert.unbalanced.sort_unstable();
-    let state = PileState::merged(items, states);
+    let mut state = PileState::merged(items, states);
+    state.kept = Some((*config, records));
     ((poses, contacts, report, state), cert)
 }
 
 /// Mode `believable` on the cluster `members` of `items` (all of them when
-/// `items` is one cluster), in the cluster's own indices: an item alone
-/// flat on the table
-/// ([`layout_alone`], unless the state had re-based it onto another face),
-/// any other cluster by [`lay_out_whole`].
+/// `items` is one cluster), in the cluster's own indices, from `part`, the
+/// previous layout's state for it (in the same indices): as that layout
+/// left it when it can be kept ([`kept_cluster`]); an item alone flat on
+/// the table ([`layout_alone`], unless the state had re-based it onto
+/// another face); any other cluster by [`lay_out_whole`]. Also returns the
+/// report to record for the cluster in the state (a kept cluster's, the
+/// one recorded when it was laid out).
 fn lay_out_cluster(
     items: &[Item],
     members: &[usize],
     config: &Config,
-    start: Option<&PileState>,
-) -> (Believable, FrictionCertificate) {
-    if let [i] = *members {
-        let shared = start.is_some_and(|s| s.shared_prefix(items) > i);
-        if !(shared && start.is_some_and(|s| s.chart(i).is_some())) {
-            let (pose, contacts, report, state) = layout_alone(&items[i], shared);
-            let cert = FrictionCertificate { past_friction: Vec::new(), unbalanced: Vec::new(), imbalance: vec![0.0] };
-            return ((vec![pose], vec![contacts], report, state), cert);
-        }
+    previous: Option<&Layout>,
+    part: Option<&PileState>,
+) -> (Believable, FrictionCertificate, BelievableReport) {
+    let owned: Vec<Item>;
+    let mine: &[Item] = if members.len() == items.len() {
+        items
+    } else {
+        owned = members.iter().map(|&i| items[i].clone()).collect();
+        &owned
+    };
+    let shared = part.map_or(0, |s| s.shared_prefix(mine));
+    if let Some(kept) = previous.and_then(|p| kept_cluster(members, shared, config, p, part?)) {
+        return kept;
     }
-    if members.len() == items.len() {
-        return lay_out_whole(items, config, start);
+    let out = if members.len() == 1 && !(shared == 1 && part.is_some_and(|s| s.chart(0).is_some())) {
+        let (pose, contacts, report, state) = layout_alone(&mine[0], shared == 1);
+        let cert = FrictionCertificate { past_friction: Vec::new(), unbalanced: Vec::new(), imbalance: vec![0.0] };
+        ((vec![pose], vec![contacts], report, state), cert)
+    } else {
+        lay_out_whole(mine, config, part)
+    };
+    let record = out.0 .2.clone();
+    (out.0, out.1, record)
+}
+
+/// The cluster `members` (of the pile `previous` laid out; `shared` of
+/// them, the first, in the prefix its state `part` for the cluster shares
+/// with them) as `previous` left it, in the cluster's own indices, when
+/// that layout had the same configuration and this same cluster, every
+/// member shared: no new item reaches it, so its poses, forces and lists
+/// stand as they were, bit for bit. Its report is the one recorded for it,
+/// with no rounds or exchanges run and every item reused.
+fn kept_cluster(
+    members: &[usize],
+    shared: usize,
+    config: &Config,
+    previous: &Layout,
+    part: &PileState,
+) -> Option<(Believable, FrictionCertificate, BelievableReport)> {
+    let state = previous.state.as_ref()?;
+    let (was, records) = state.kept.as_ref()?;
+    if was != config || shared != members.len() || previous.items.len() != state.items().len() {
+        return None;
     }
-    let part: Vec<Item> = members.iter().map(|&i| items[i].clone()).collect();
-    let part_start = start.map(|s| s.restricted(items, members));
-    lay_out_whole(&part, config, part_start.as_ref())
+    let k = records.binary_search_by_key(&members.first()?, |r| &r.0[0]).ok()?;
+    let (same, recorded) = &records[k];
+    if same.as_slice() != members {
+        return None;
+    }
+    let local = |i: usize| members.binary_search(&i).ok();
+    let mut contacts = Vec::with_capacity(members.len());
+    for &i in members {
+        let forces: Option<Vec<ContactForce>> = previous.items[i]
+            .contacts
+            .iter()
+            .map(|f| {
+                Some(ContactForce {
+                    below: match f.below {
+                        Some(b) => Some(local(b)?),
+                        None => None,
+                    },
+                    ..*f
+                })
+            })
+            .collect();
+        contacts.push(forces?);
+    }
+    let poses = members.iter().map(|&i| previous.items[i].pose).collect();
+    let listed = |l: &[usize]| l.iter().filter_map(|&i| local(i)).collect::<Vec<_>>();
+    let cert = FrictionCertificate {
+        past_friction: listed(&previous.past_friction),
+        unbalanced: listed(&previous.unbalanced),
+        imbalance: vec![0.0; members.len()],
+    };
+    let report =
+        BelievableReport { iterations: 0, pivots: 0, restarted: false, reused: members.len(), ..recorded.clone() };
+    let mut part = part.clone();
+    part.kept = None;
+    Some(((poses, contacts, report, part), cert, recorded.clone()))
 }
 
 /// Mode `believable` on the pile as one: the layout, its certificate, and

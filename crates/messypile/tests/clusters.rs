@@ -120,9 +120,9 @@ fn another_pile_far_away_changes_nothing_in_this_one_before_or_after_it() {
 }
 
 #[test]
-fn a_card_dropped_on_a_scatter_reuses_every_cluster() {
+fn a_card_dropped_on_a_scatter_leaves_every_cluster_it_does_not_reach_as_it_was() {
     // A 40-card scatter, then a card dropped across item 7: its cluster
-    // takes the load, the others start from their own states.
+    // takes the load; every other cluster is kept, bit for bit.
     let mut items = Family::Scatter.generate(40, 9);
     let before = layout(items.clone(), &believable()).unwrap();
     let p = items[7].pose;
@@ -135,6 +135,47 @@ fn a_card_dropped_on_a_scatter_reuses_every_cluster() {
     assert!(m.max_penetration <= 1e-6, "penetration {}", m.max_penetration);
     assert_eq!(m.floating, 0);
     assert!(after.items[40].pose.position.y > 0.0003, "the dropped card lies on item 7");
+    let found = clusters(&items);
+    let hit = found.iter().find(|c| c.contains(&40)).unwrap().to_vec();
+    assert!(hit.contains(&7) && hit.len() < 40, "{hit:?}");
+    let others: Vec<usize> = (0..40).filter(|i| !hit.contains(i)).collect();
+    assert_eq!(pose_bits(&after, &others), pose_bits(&before, &others));
+    for &i in &others {
+        assert_eq!(force_bits(&after, i, |b| b), force_bits(&before, i, |b| b), "item {i}");
+    }
+    // The dropped card's cluster was laid out again: its old cards moved.
+    let old: Vec<usize> = hit.iter().copied().filter(|&i| i < 40).collect();
+    assert_ne!(pose_bits(&after, &old), pose_bits(&before, &old));
+}
+
+#[test]
+fn the_same_items_laid_out_again_are_the_layout_they_were() {
+    for (f, n) in [(Family::Fan, 52), (Family::Thick, 30), (Family::Scatter, 30)] {
+        let items = f.generate(n, 4);
+        let before = layout(items.clone(), &believable()).unwrap();
+        let again = layout_from(&before, items.clone(), &believable()).unwrap();
+        let all: Vec<usize> = (0..n).collect();
+        assert_eq!(pose_bits(&again, &all), pose_bits(&before, &all), "{f}");
+        for i in 0..n {
+            assert_eq!(force_bits(&again, i, |b| b), force_bits(&before, i, |b| b), "{f} item {i}");
+        }
+        assert_eq!((&again.past_friction, &again.unbalanced), (&before.past_friction, &before.unbalanced));
+        let (a, b) = (again.report.unwrap(), before.report.unwrap());
+        assert_eq!((a.iterations, a.pivots, a.reused), (0, 0, n), "{f}");
+        assert_eq!((a.converged, a.optimal, a.unsettled), (b.converged, b.optimal, b.unsettled), "{f}");
+        assert!(again.state == before.state, "{f}: the state it leaves is not the one it started from");
+    }
+}
+
+#[test]
+fn another_configuration_lays_the_pile_out_again() {
+    let items = Family::Deal.generate(30, 2);
+    let before = layout(items.clone(), &believable()).unwrap();
+    let rougher = Config { friction: 0.8, ..believable() };
+    let again = layout_from(&before, items.clone(), &rougher).unwrap();
+    let r = again.report.unwrap();
+    assert_eq!(r.reused, 30);
+    assert!(r.iterations > 0, "{r:?}");
 }
 
 #[test]
