@@ -531,7 +531,7 @@ fn kept_cluster(
     if was != config || shared != members.len() || previous.items.len() != state.items().len() {
         return None;
     }
-    let k = records.binary_search_by_key(&members.first()?, |r| &r.0[0]).ok()?;
+    let k = records.binary_search_by_key(&members.first(), |r| r.0.first()).ok()?;
     let (same, recorded) = &records[k];
     if same.as_slice() != members {
         return None;

@@ -224,3 +224,16 @@ proptest! {
         prop_assert!(m.max_penetration == 0.0 && m.floating == 0, "{m:?}");
     }
 }
+
+#[test]
+fn an_empty_pile_laid_out_again_from_its_layout_is_empty() {
+    let empty = layout(Vec::new(), &believable()).unwrap();
+    let again = layout_from(&empty, Vec::new(), &believable()).unwrap();
+    assert!(again.items.is_empty());
+    let one = vec![Item::new("AS", Pose2::new(0.0, 0.0, 0.0), messypile::poker_card_box())];
+    let grown = layout_from(&empty, one.clone(), &believable()).unwrap();
+    assert_eq!(grown.items.len(), 1);
+    let kept = layout_from(&grown, one, &believable()).unwrap();
+    assert_eq!(kept.items[0].pose, grown.items[0].pose);
+    assert_eq!(kept.report.unwrap().reused, 1);
+}
