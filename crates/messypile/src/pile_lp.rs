@@ -999,6 +999,24 @@ pub fn solve_pile_with(
     let mut touched: Vec<usize> = Vec::new();
     let mut moved = vec![false; n];
     let row_norm = row_norms(rows);
+    // Where each item's rows start, when the rows come in order of their
+    // upper item and every row's lower item is below its upper one (the
+    // pile's rows are built so): the ratio test's pass over every row then
+    // starts at the lowest moved item (a stack of 10 000 cards: every
+    // exchange moves the cards above the one that tips).
+    let first_row = (rows.windows(2).all(|w| w[0].up <= w[1].up)
+        && rows.iter().all(|r| r.down.is_none_or(|d| d < r.up)))
+    .then(|| {
+        // The first row whose upper item is j or later.
+        let mut first = vec![rows.len(); n + 1];
+        for (id, r) in rows.iter().enumerate().rev() {
+            first[r.up] = id;
+        }
+        for j in (0..n).rev() {
+            first[j] = first[j].min(first[j + 1]);
+        }
+        first
+    });
     for &id in &active {
         in_active[id] = true;
     }
@@ -1204,7 +1222,13 @@ pub fn solve_pile_with(
             // over every row in id order beats gathering and sorting them
             // (the sort was a fifth of a 52-card deal's time). Same rows,
             // same order.
-            for (id, &(up, down, _)) in flat.iter().enumerate() {
+            // Rows in order of their upper item, each below it: no row
+            // before the lowest moved item's first can touch a moved item.
+            let from = match (&first_row, moved.iter().position(|&m| m)) {
+                (Some(first), Some(j)) => first[j],
+                _ => 0,
+            };
+            for (id, &(up, down, _)) in flat.iter().enumerate().skip(from) {
                 if moved[up as usize] || (down != NO_ITEM && moved[down as usize]) {
                     n_touched += 1;
                     if !in_active[id] {
