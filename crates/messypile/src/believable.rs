@@ -497,7 +497,7 @@ use crate::groups::Groups;
 use crate::item::Item;
 use crate::layout::{pose_on_plane, Config};
 use crate::mass::SeedMassParams;
-use crate::pile_lp::{solve_pile_with, Budget, PileRow};
+use crate::pile_lp::{row_starts, solve_pile_with, Budget, PileRow};
 use crate::polygon::ConvexPolygon;
 use crate::rebase::BottomFace;
 use crate::spatial::{bounds_touch, polygon_bounds, Bounds2, Grid, GrowingGrid};
@@ -1207,18 +1207,6 @@ impl RowKind {
 /// the same face pair within this distance, metres.
 const MATCH_DISTANCE_M: f64 = 0.01;
 
-/// Where each item's rows start: 4 table rows, 5 bounds, then its pairs.
-fn row_starts(n: usize, rows: &[PileRow]) -> Vec<usize> {
-    let mut start = vec![rows.len(); n + 1];
-    for (id, r) in rows.iter().enumerate().rev() {
-        start[r.up] = id;
-    }
-    for j in (0..n).rev() {
-        start[j] = start[j].min(start[j + 1]);
-    }
-    start
-}
-
 /// The rows of this round that stand for the previous round's active rows
 /// (same item, same kind and faces, nearest point within [`MATCH_DISTANCE_M`];
 /// else the item's nearest free row within it; else one of its free bound
@@ -1834,6 +1822,7 @@ fn solve_warm(
     config: &Config,
     cold: &mut ColdStart,
 ) -> Round {
+    // Each item's rows start with its 4 table rows and 5 bounds, then its pairs.
     let start = row_starts(items.len(), rows);
     let warm = if prev_active.is_empty() { None } else { map_active(prev_active, prev_up, kinds, &start) };
     solve_round(items, th, rows, warm.as_deref(), config.lp_work_per_row, cold)

@@ -43,6 +43,20 @@
 use crate::groups::Groups;
 use crate::simplex::{solve3, solve_lp3, Row3};
 
+/// For each item `j` of `0..n` (and `n`), the first row whose upper item
+/// is `j` or later (`rows.len()` past the last): where each item's rows
+/// start, for rows that come in order of their upper item.
+pub(crate) fn row_starts(n: usize, rows: &[PileRow]) -> Vec<usize> {
+    let mut start = vec![rows.len(); n + 1];
+    for (id, r) in rows.iter().enumerate().rev() {
+        start[r.up] = id;
+    }
+    for j in (0..n).rev() {
+        start[j] = start[j].min(start[j + 1]);
+    }
+    start
+}
+
 /// One row of the pile LP: `g_up · x[up] + g_down · x[down] ≥ rhs`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PileRow {
@@ -1006,17 +1020,7 @@ pub fn solve_pile_with(
     // exchange moves the cards above the one that tips).
     let first_row = (rows.windows(2).all(|w| w[0].up <= w[1].up)
         && rows.iter().all(|r| r.down.is_none_or(|d| d < r.up)))
-    .then(|| {
-        // The first row whose upper item is j or later.
-        let mut first = vec![rows.len(); n + 1];
-        for (id, r) in rows.iter().enumerate().rev() {
-            first[r.up] = id;
-        }
-        for j in (0..n).rev() {
-            first[j] = first[j].min(first[j + 1]);
-        }
-        first
-    });
+    .then(|| row_starts(n, rows));
     for &id in &active {
         in_active[id] = true;
     }
