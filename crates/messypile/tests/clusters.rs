@@ -237,3 +237,37 @@ fn an_empty_pile_laid_out_again_from_its_layout_is_empty() {
     assert_eq!(kept.items[0].pose, grown.items[0].pose);
     assert_eq!(kept.report.unwrap().reused, 1);
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    /// A card dropped anywhere on a laid-out pile of any family: every
+    /// cluster of the new pile that the card does not join, and that the
+    /// old pile had as it is, keeps its poses and forces bit for bit; the
+    /// pile neither intersects nor floats.
+    #[test]
+    fn a_dropped_card_leaves_the_clusters_it_misses_as_they_were(
+        f in prop::sample::select(Family::ALL.to_vec()),
+        n in 2usize..30,
+        seed in 0u64..1_000_000,
+        (x, z, yaw) in (-0.6f64..0.6, -0.6f64..0.6, -3.0f64..3.0),
+    ) {
+        let mut items = f.generate(n, seed);
+        let before = layout(items.clone(), &believable()).unwrap();
+        let old = clusters(&items);
+        items.push(Item::new("drop", Pose2::new(x, z, yaw), messypile::poker_card_box()));
+        let after = layout_from(&before, items.clone(), &believable()).unwrap();
+        prop_assert_eq!(after.report.as_ref().unwrap().reused, n);
+        for members in clusters(&items).iter().filter(|m| !m.contains(&n)) {
+            prop_assert!(old.iter().any(|o| o == members), "{members:?} was not a cluster before");
+            prop_assert_eq!(pose_bits(&after, members), pose_bits(&before, members));
+            for &i in members {
+                prop_assert_eq!(force_bits(&after, i, |b| b), force_bits(&before, i, |b| b));
+            }
+        }
+        let poses: Vec<Pose3> = after.poses().collect();
+        let m = measure(&items, &poses);
+        prop_assert!(m.max_penetration <= 1e-6, "penetration {}", m.max_penetration);
+        prop_assert_eq!(m.floating, 0);
+    }
+}
