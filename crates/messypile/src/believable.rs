@@ -770,6 +770,12 @@ impl PileState {
         s
     }
 
+    /// The state of `items` at the planes `th`, none re-based, with no
+    /// rows held over (a next layout starts their LP cold).
+    fn without_rows(items: Vec<Item>, th: Vec<Theta>) -> Self {
+        Self { items, rebased: Vec::new(), th, active: Vec::new(), kept: None }
+    }
+
     /// The parts of this state the layouts of `items`' clusters start
     /// from (`clusters`: each cluster's members, ascending indices into
     /// `items`), each in its cluster's own indices: the shared items among
@@ -784,8 +790,7 @@ impl PileState {
         let mut at = vec![(usize::MAX, 0usize); reused];
         let mut parts = Vec::new();
         for (k, members) in clusters.enumerate() {
-            let mut part =
-                Self { items: Vec::new(), rebased: Vec::new(), th: Vec::new(), active: Vec::new(), kept: None };
+            let mut part = Self::without_rows(Vec::new(), Vec::new());
             for (local, &i) in members.iter().take_while(|&&i| i < reused).enumerate() {
                 at[i] = (k, local);
                 part.items.push(self.items[i].clone());
@@ -813,13 +818,7 @@ impl PileState {
     /// cluster's members (indices into `items`) with its layout's state.
     #[must_use]
     pub(crate) fn merged(items: &[Item], parts: Vec<(&[usize], Self)>) -> Self {
-        let mut s = Self {
-            items: items.to_vec(),
-            rebased: Vec::new(),
-            th: vec![[0.0; 3]; items.len()],
-            active: Vec::new(),
-            kept: None,
-        };
+        let mut s = Self::without_rows(items.to_vec(), vec![[0.0; 3]; items.len()]);
         for (members, part) in parts {
             for (k, th) in part.th.iter().enumerate() {
                 s.th[members[k]] = *th;
@@ -2021,8 +2020,7 @@ pub(crate) fn layout_alone(item: &Item, reused: bool) -> (Pose3, Vec<ContactForc
         .collect();
     let report =
         BelievableReport { converged: true, optimal: true, reused: usize::from(reused), ..BelievableReport::default() };
-    let state =
-        PileState { items: vec![item.clone()], rebased: Vec::new(), th: vec![th], active: Vec::new(), kept: None };
+    let state = PileState::without_rows(vec![item.clone()], vec![th]);
     (pose, contacts, report, state)
 }
 
@@ -2469,7 +2467,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         move_vertically(items, &mut th, |poses| {
             settle_down(items, poses, config.spatial_index);
         });
-        let from = PileState { items: items.to_vec(), rebased: Vec::new(), th, active: Vec::new(), kept: None };
+        let from = PileState::without_rows(items.to_vec(), th);
         let mut again = run(items, config, Some(&from), false, model);
         again.report.reused = report.reused;
         again.report.iterations += report.iterations;

@@ -106,6 +106,14 @@ pub struct FrictionCertificate {
     pub imbalance: Vec<f64>,
 }
 
+impl FrictionCertificate {
+    /// The certificate of `n` items that lists none: every item balanced.
+    #[must_use]
+    pub fn listing_none(n: usize) -> Self {
+        Self { imbalance: vec![0.0; n], ..Self::default() }
+    }
+}
+
 /// Most items a repair re-balances together (module doc).
 pub const REPAIR_ITEMS: usize = 6;
 
@@ -166,7 +174,7 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
     };
     let mut chosen: Vec<Vec<Vec3>> = points.iter().map(|p| vec![Vec3::ZERO; p.len()]).collect();
     let mut reported = vec![false; n];
-    let mut out = FrictionCertificate { imbalance: vec![0.0; n], ..FrictionCertificate::default() };
+    let mut out = FrictionCertificate::listing_none(n);
     for i in (0..n).rev() {
         let center = b[i].center;
         if rests_on_the_table_alone(&supports[i], &loaded_by[i], &cs, center) {

@@ -444,7 +444,7 @@ fn lay_out_clusters(items: &[Item], config: &Config, previous: Option<&Layout>) 
     let mut poses = vec![Pose3::new(Vec3::ZERO, Quat::IDENTITY); n];
     let mut contacts = vec![Vec::new(); n];
     let mut report = BelievableReport::of_no_cluster();
-    let mut cert = FrictionCertificate { past_friction: Vec::new(), unbalanced: Vec::new(), imbalance: vec![0.0; n] };
+    let mut cert = FrictionCertificate::listing_none(n);
     let mut states = Vec::with_capacity(found.len());
     let mut records = Vec::with_capacity(found.len());
     for (k, members) in found.iter().enumerate() {
@@ -503,8 +503,7 @@ fn lay_out_cluster(
     }
     let out = if members.len() == 1 && !(shared == 1 && part.is_some_and(|s| s.chart(0).is_some())) {
         let (pose, contacts, report, state) = layout_alone(&mine[0], shared == 1);
-        let cert = FrictionCertificate { past_friction: Vec::new(), unbalanced: Vec::new(), imbalance: vec![0.0] };
-        ((vec![pose], vec![contacts], report, state), cert)
+        ((vec![pose], vec![contacts], report, state), FrictionCertificate::listing_none(1))
     } else {
         lay_out_whole(mine, config, part)
     };
@@ -559,7 +558,7 @@ fn kept_cluster(
     let cert = FrictionCertificate {
         past_friction: listed(&previous.past_friction),
         unbalanced: listed(&previous.unbalanced),
-        imbalance: vec![0.0; members.len()],
+        ..FrictionCertificate::listing_none(members.len())
     };
     let report =
         BelievableReport { iterations: 0, pivots: 0, restarted: false, reused: members.len(), ..recorded.clone() };
