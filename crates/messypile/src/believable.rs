@@ -168,8 +168,25 @@
 //! under its overhang, was told to climb over it. Where the exact
 //! separating axis of such a pair ([`crate::check::separation`]) is steep
 //! and rises from the earlier item to the later, the rows are that
-//! separation, corner against corner ([`SIDE_CORNER_BAND_M`]), linearised
-//! in both items' θ; their multipliers are forces along the axis. An axis
+//! separation at the vertices of the pair's contact manifold: where the
+//! later box's corners nearest along the axis ([`SIDE_CORNER_BAND_M`]) and
+//! the earlier box's farthest meet, seen along it (`crate::manifold`),
+//! each row the gap between the two boxes' material points over one
+//! vertex, linearised in both items' θ; their multipliers are forces
+//! along the axis, at the same place on both boxes. (Until session 25 the
+//! rows paired every near corner of the one with every near corner of the
+//! other: the force then pushed the two boxes at different corners, and a
+//! die leaning its face on another box's top edge was held at its face's
+//! four corners as if the edge were a wall: of the side forces on the
+//! report's thick piles of 52, 104 of 114 acted more than 0.1 mm from the
+//! box they pushed from, 51 more than 1 cm; now none acts more than 10 µm
+//! from it. Measured, out of equilibrium with those reported past friction
+//! held, the report's seeds: thick 10 2 → 1, thick 52 16 → 14, thick 100
+//! 61 → 60, thick 200 87 → 88, mixed 100 8 → 8, mixed 200 18 → 26 (one
+//! pile, k = 11, 9 → 15, the neighbours of a card listed unbalanced); with
+//! `--seed 1000` thick 52 23 → 17, thick 100 67 → 44, mixed 100 4 → 1; with
+//! `--seed 5000` 36 → 27, 73 → 47, 8 → 6. Rounds over the report's thick
+//! piles of 52: 1 542 → 1 621.) An axis
 //! that falls from the earlier item to the later cannot be kept by raising
 //! the later one, and the LP's cold start (each item on its own rows, the
 //! items below fixed where their own rows put them) then found no feasible
@@ -496,6 +513,7 @@ use crate::geom::{Plane, Pose3, Vec2, Vec3};
 use crate::groups::Groups;
 use crate::item::Item;
 use crate::layout::{pose_on_plane, Config};
+use crate::manifold::{manifold, ManifoldPoint, NearFeature, MAX_VERTICES as MAX_MANIFOLD};
 use crate::mass::SeedMassParams;
 use crate::pile_lp::{row_starts, solve_pile_with, Budget, PileRow};
 use crate::polygon::ConvexPolygon;
@@ -602,7 +620,8 @@ pub struct ContactForce {
     /// polished pile (module doc) the force is vertical, except at a side
     /// contact; otherwise it acts along the normal of the face below
     /// (at a side contact, module doc, along the two boxes' separating
-    /// axis, `point` then the item's corner there) and its horizontal part
+    /// axis, `point` then the item's point at a vertex of the two boxes'
+    /// contact manifold) and its horizontal part
     /// is held by the item's fixed 2D pose.
     pub force: f64,
     /// The unit direction the force pushes the item in (see `force`): +Y,
@@ -1142,6 +1161,27 @@ fn faces(item: &Item, th: Theta, corners_at_all_poses: bool) -> Faces {
     Faces { tilt: poses[0].tilt(), poses, world: world5, up, down, shadow: shadow_of(&world) }
 }
 
+/// [`Face::id`] of the bottom face (−Y) and of the top face (+Y).
+const BOTTOM_FACE: usize = 2;
+const TOP_FACE: usize = 3;
+
+/// The plane of face `id` ([`Face::id`]) of `item` at `pose`, its normal
+/// the face's outward one.
+fn face_plane(item: &Item, pose: Pose3, id: usize) -> Plane {
+    let (axis, positive) = (id / 2, id % 2 == 1);
+    let mut ln = Vec3::ZERO;
+    match axis {
+        0 => ln.x = 1.0,
+        1 => ln.y = 1.0,
+        _ => ln.z = 1.0,
+    }
+    if !positive {
+        ln = -ln;
+    }
+    let corner = item.bbox.corners()[face_corners(axis, positive)[0]];
+    Plane::from_point_normal(pose.transform_point(corner), pose.transform_vector(ln))
+}
+
 /// Convex hull of the projected corners, as a polygon.
 fn shadow_of(world: &[Vec3; 8]) -> Option<ConvexPolygon> {
     ConvexPolygon::hull(&world.map(Vec3::xz)).ok()
@@ -1181,11 +1221,12 @@ enum RowKind {
     },
     /// A slope bound (0: +a, 1: −a, 2: +b, 3: −b).
     Bound(usize),
-    /// Corner `corners.0` of the item beyond corner `corners.1` of `below`
-    /// along `axis` (a side contact, `push_side_rows`).
+    /// The item's material point `point` (box frame) beyond the point of
+    /// `below` under it along `axis` (a side contact's manifold vertex,
+    /// `push_side_rows`).
     Side {
         below: usize,
-        corners: (usize, usize),
+        point: Vec3,
         axis: Vec3,
     },
 }
@@ -1196,7 +1237,7 @@ impl RowKind {
     fn with_below(self, map: impl Fn(usize) -> Option<usize>) -> Option<Self> {
         Some(match self {
             Self::Pair { below, point, faces } => Self::Pair { below: map(below)?, point, faces },
-            Self::Side { below, corners, axis } => Self::Side { below: map(below)?, corners, axis },
+            Self::Side { below, point, axis } => Self::Side { below: map(below)?, point, axis },
             k @ (Self::Table(_) | Self::Bound(_)) => k,
         })
     }
@@ -1218,10 +1259,24 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
         let found = match *k {
             RowKind::Table(c) => (lo..lo + 4).find(|&id| matches!(kinds[id], RowKind::Table(cc) if cc == c)),
             RowKind::Bound(b) => (lo + 4..lo + 9).find(|&id| matches!(kinds[id], RowKind::Bound(bb) if bb == b)),
-            RowKind::Side { below, corners, .. } => (lo..hi).find(|&id| {
-                !taken[id]
-                    && matches!(kinds[id], RowKind::Side { below: b, corners: c, .. } if b == below && c == corners)
-            }),
+            // The nearest free manifold vertex of the same pair (its
+            // vertices move with the poses, as a pair row's points do).
+            RowKind::Side { below, point, .. } => {
+                let mut best: Option<(usize, f64)> = None;
+                for id in lo..hi {
+                    if let RowKind::Side { below: b, point: p, .. } = kinds[id] {
+                        let d = (p - point).length_squared();
+                        if b == below
+                            && !taken[id]
+                            && d < MATCH_DISTANCE_M * MATCH_DISTANCE_M
+                            && best.is_none_or(|(_, bd)| d < bd)
+                        {
+                            best = Some((id, d));
+                        }
+                    }
+                }
+                best.map(|(id, _)| id)
+            }
             RowKind::Pair { below, point, faces } => {
                 // The nearest row of the same lower item and faces; failing
                 // that (the face pair or the lower item can change between
@@ -1312,28 +1367,49 @@ fn push_side_rows(
     kinds: &mut Vec<RowKind>,
 ) {
     // Along the axis: every corner at the current pose (the faces' own
-    // corners), and the slope gradient of the corners that take part.
+    // corners); in the plane across it, where they lie.
     let at = |it: usize| fs[it].world[0].map(|p| axis.dot(p));
-    let grad = |it: usize, c: usize| {
-        let local = items[it].bbox.corners()[c];
+    let (t1, t2) = crate::check::tangents(axis);
+    let across = |it: usize| fs[it].world[0].map(|p| Vec2::new(p.dot(t1), p.dot(t2)));
+    // The slope gradient of a material point (box frame) along the axis.
+    let grad = |it: usize, local: Vec3| {
         let proj = |k: usize| axis.dot(fs[it].poses[k].transform_point(local));
         [(proj(1) - proj(2)) / (2.0 * SLOPE_STEP), (proj(3) - proj(4)) / (2.0 * SLOPE_STEP), axis.y]
     };
     let (pj, pi) = (at(j), at(i));
     let lo_j = pj.iter().copied().fold(f64::INFINITY, f64::min);
     let hi_i = pi.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let mut front_i: [(usize, [f64; 3]); 8] = [(0, [0.0; 3]); 8];
-    let mut n_i = 0;
-    for ci in (0..8).filter(|&c| pi[c] >= hi_i - SIDE_CORNER_BAND_M) {
-        front_i[n_i] = (ci, grad(i, ci));
-        n_i += 1;
-    }
-    for cj in (0..8).filter(|&c| pj[c] <= lo_j + SIDE_CORNER_BAND_M) {
-        let gj = grad(j, cj);
-        for &(ci, gi) in &front_i[..n_i] {
-            rows.push(PileRow { up: j, down: Some(i), g_up: gj, g_down: gi.map(|x| -x), rhs: pi[ci] - pj[cj] });
-            kinds.push(RowKind::Side { below: i, corners: (cj, ci), axis });
+    let near = |p: &[f64; 8], keep: &dyn Fn(f64) -> bool| {
+        let mut chosen = [0usize; 8];
+        let mut n = 0;
+        for c in (0..8).filter(|&c| keep(p[c])) {
+            chosen[n] = c;
+            n += 1;
         }
+        (chosen, n)
+    };
+    let (cj, nj) = near(&pj, &|h| h <= lo_j + SIDE_CORNER_BAND_M);
+    let (ci, ni) = near(&pi, &|h| h >= hi_i - SIDE_CORNER_BAND_M);
+    let (Some(fj), Some(fi)) = (NearFeature::new(&across(j), &cj[..nj]), NearFeature::new(&across(i), &ci[..ni]))
+    else {
+        return;
+    };
+    // Rows at the contact manifold's vertices, the two boxes' material
+    // points over each on one line along the axis (`crate::manifold`).
+    let mut m = [ManifoldPoint::default(); MAX_MANIFOLD];
+    let count = manifold(&fj, &fi, &mut m);
+    let (lj, li) = (items[j].bbox.corners(), items[i].bbox.corners());
+    for p in &m[..count] {
+        let (local_j, local_i) = (p.upper.combine(&lj), p.lower.combine(&li));
+        let (hj, hi) = (axis.dot(p.upper.combine(&fs[j].world[0])), axis.dot(p.lower.combine(&fs[i].world[0])));
+        rows.push(PileRow {
+            up: j,
+            down: Some(i),
+            g_up: grad(j, local_j),
+            g_down: grad(i, local_i).map(|x| -x),
+            rhs: hi - hj,
+        });
+        kinds.push(RowKind::Side { below: i, point: local_j, axis });
     }
 }
 
@@ -2504,16 +2580,30 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                 let point = poses[r.up].transform_point(items[r.up].bbox.corners()[c]);
                 per[r.up].push(ContactForce { below: None, point, force: l, direction: Vec3::Y });
             }
-            RowKind::Pair { below, point, .. } => {
-                let y = Plane::from_point_normal(poses[r.up].transform_point(items[r.up].bbox.min), poses[r.up].up())
-                    .height_at(point);
-                let direction = if best_vertical { Vec3::Y } else { poses[below].up() };
+            RowKind::Pair { below, point, faces: (fi, gj) } => {
+                // On the face of the row (a side face of a tilted box is
+                // not its bottom plane: the bottom plane's height there was
+                // up to 45 cm off, over the report's thick piles of 52),
+                // pushed along the normal of the face below.
+                let y = if gj == BOTTOM_FACE {
+                    Plane::from_point_normal(poses[r.up].transform_point(items[r.up].bbox.min), poses[r.up].up())
+                        .height_at(point)
+                } else {
+                    face_plane(&items[r.up], poses[r.up], gj).height_at(point)
+                };
+                let direction = if best_vertical {
+                    Vec3::Y
+                } else if fi == TOP_FACE {
+                    poses[below].up()
+                } else {
+                    face_plane(&items[below], poses[below], fi).normal
+                };
                 per[r.up].push(ContactForce { below: Some(below), point: point.with_y(y), force: l, direction });
             }
-            RowKind::Side { below, corners, axis } => {
+            RowKind::Side { below, point, axis } => {
                 // The multiplier is the force along the axis; its vertical
                 // part, as for every other contact.
-                let point = poses[r.up].transform_point(items[r.up].bbox.corners()[corners.0]);
+                let point = poses[r.up].transform_point(point);
                 per[r.up].push(ContactForce { below: Some(below), point, force: l * axis.y, direction: axis });
             }
             RowKind::Bound(_) => {

@@ -42,6 +42,7 @@
 //! | [`simplex`] | the exact three-variable LP (one item's support plane) |
 //! | [`friction`] | which items friction holds: a certificate from the exact contacts |
 //! | [`rebase`] | which face a box rests on: re-basing one that tipped over |
+//! | `manifold` (internal) | a side contact's manifold: where two boxes' near features meet along their axis |
 //! | [`dense_lp`] | a small dense LP with two objectives in order (the certificate's) |
 //! | [`spatial`] | broad phase: which items can overlap (sort and sweep) |
 //! | [`clusters`] | independent clusters: items that can never touch, laid out apart |
@@ -70,6 +71,7 @@ pub mod item;
 #[cfg(feature = "json")]
 pub mod json;
 pub mod layout;
+mod manifold;
 pub mod mass;
 pub mod pile_lp;
 pub mod polygon;

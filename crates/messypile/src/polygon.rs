@@ -350,7 +350,7 @@ pub fn convex_hull_indices(points: &[Vec2]) -> Vec<usize> {
 /// [`convex_hull_indices`] into caller-owned scratch (`idx`: at least
 /// `points.len()` entries, `hull`: at least twice that), so that a hull of
 /// a few points allocates nothing; returns the hull's length in `hull`.
-fn hull_into(points: &[Vec2], idx: &mut [usize], hull: &mut [usize]) -> usize {
+pub(crate) fn hull_into(points: &[Vec2], idx: &mut [usize], hull: &mut [usize]) -> usize {
     let mut m = 0;
     for (i, p) in points.iter().enumerate() {
         if p.is_finite() {

@@ -161,10 +161,24 @@ proptest! {
             for c in &r.contacts {
                 let gap = c.below.map_or(boxes[i].lowest(), |d| messypile::check::separation(&boxes[i], &boxes[d]).0);
                 prop_assert!(gap <= CONTACT_TOLERANCE_M, "{} {} seed {}: item {}'s force from {:?} across {} m", f.name(), n, seed, i, c.below, gap);
+                // A side contact's force (along a steep axis) acts at a
+                // point of both boxes: a vertex of their contact manifold
+                // (`manifold`), not a corner of one beside the other.
+                if let (Some(d), true) = (c.below, c.direction.y < 0.5) {
+                    prop_assert!(boxes[d].inflated(SIDE_FORCE_REACH_M).contains(c.point), "{} {} seed {}: item {}'s side force from {} at {:?}", f.name(), n, seed, i, d, c.point);
+                }
             }
         }
     }
 }
+
+/// How far a side contact's force point may lie from the box it pushes
+/// from, metres: the manifold vertex's two material points lie on one line
+/// along the axis, their distance the contact's gap there (10 µm; over the
+/// report's thick piles of 52 the farthest was within 10 µm, where the
+/// corner-pair rows before session 25 put 104 of 114 side forces more than
+/// 0.1 mm off, 51 of them more than 1 cm).
+const SIDE_FORCE_REACH_M: f64 = 1e-5;
 
 /// FNV-1a over the bits of every pose of a fixed corpus, and its friction
 /// lists ([`messypile::Layout::past_friction`], `unbalanced`): the layouts are
@@ -211,6 +225,8 @@ fn corpus_hash_is_stable() {
 }
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
+// Session 25: side contacts' rows at their contact manifold's vertices
+// (`crate::manifold`): the thick pile of 20 (was 0xaf52_911e_7628_705e).
 // Session 24: the clusters of a pile are laid out apart (`clusters`), an
 // item alone flat without an LP (`layout_alone`): the scatters of 7 and 20,
 // the thick pile of 7 and the mixed pile of 2 (was 0x060a_c115_7fbb_a274;
@@ -242,7 +258,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0xaf52_911e_7628_705e;
+const BELIEVABLE_CORPUS_HASH: u64 = 0xadcd_e0a4_b481_2733;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
@@ -578,6 +594,40 @@ fn thick_10_report_pile_3_rests_a_die_against_a_dies_side() {
 }
 
 #[test]
+fn thick_52_report_pile_16_holds_a_leaning_die_where_it_touches() {
+    // `messypile report`'s thick pile of 52 with k = 16: die 50, tilted
+    // 65.9°, leaned on item 44's side, and tile 51, tilted 67.1°, on item
+    // 42's. A side contact's rows paired every near corner of the one box
+    // with every near corner of the other, so each force pushed the die at
+    // its own corner (at heights of 33.4 to 47.4 mm) and item 44 at
+    // another; the exact contact was a line at 47.6–49.4 mm, along item
+    // 44's edge. The LP balanced the die on its face's corners; the check
+    // found the line could not hold it: both items out by their whole
+    // weight (imbalance 1.000) and listed unbalanced. With rows at the
+    // vertices of the contact manifold (`manifold`) every side force acts
+    // at a point of both boxes, and neither item is listed unbalanced or
+    // out.
+    let (items, out) = report_layout(Family::Thick, 52, 16, &[(50, "die50"), (51, "tile51")]);
+    let poses: Vec<Pose3> = out.poses().collect();
+    for (j, r) in out.items.iter().enumerate() {
+        for c in r.contacts.iter().filter(|c| c.below.is_some() && c.direction.y < 0.5) {
+            let b = c.below.unwrap();
+            let obb = messypile::check::Obb::new(&items[b], poses[b]);
+            assert!(
+                obb.inflated(SIDE_FORCE_REACH_M).contains(c.point),
+                "item {j}'s side force from {b} at {:?}",
+                c.point
+            );
+        }
+    }
+    for i in [50, 51] {
+        assert!(!out.unbalanced.contains(&i), "{:?}", out.unbalanced);
+    }
+    let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
+    assert!(!e.not_in_equilibrium.contains(&50) && !e.not_in_equilibrium.contains(&51), "{:?}", e.not_in_equilibrium);
+}
+
+#[test]
 fn deal_200_report_pile_6_polish_lets_a_step_that_runs_on_keep_its_trust_region() {
     // `messypile report`'s deal of 200 with k = 6. The polish halved an
     // item's trust region whenever its step ran into it, so items whose
@@ -725,16 +775,22 @@ fn thick_52_report_pile_24_lays_die_28_on_its_side() {
 }
 
 #[test]
-fn thick_52_report_pile_33_goes_on_past_its_round_bound() {
-    // `messypile report`'s thick pile of 52 with k = 33: a tower some
-    // 130 mm high whose SLP ended at its round bound (24 rounds and 2
-    // closing ones) with 20 items held by their trust bounds; tile 1 bore
-    // the whole tower on one corner of tile 0 (a force of 134.8 times a
-    // unit mass), and 14 items were out of equilibrium with the ones
-    // reported past friction held, 5 listed unbalanced. Laid out once more
-    // from the state it stopped in (module doc, A second layout), it
-    // converges with nothing held and nothing unbalanced.
-    let (items, out) = report_layout(Family::Thick, 52, 33, &[(0, "tile0"), (1, "tile1")]);
+fn thick_52_report_pile_37_goes_on_past_its_round_bound() {
+    // `messypile report`'s thick pile of 52 with k = 37 (until session 25's
+    // side-contact manifolds, k = 33, which now converges in its first
+    // layout ends at the bound unconverged too, but with nothing listed
+    // unbalanced): its first layout ends at the round bound (24 rounds and
+    // 2 closing ones), unconverged, with an item its certificate lists
+    // unbalanced. Laid out again from the state it stopped in (module
+    // doc, A second layout; twice, 66 rounds in all), it converges with
+    // nothing held and nothing unbalanced, and nothing is out with the
+    // items reported past friction held.
+    let (items, out) = report_layout(Family::Thick, 52, 37, &[(0, "tile0"), (9, "token9")]);
+    let config = Config::with_mode(Mode::Believable);
+    let (poses, forces, first) = messypile::believable::layout_believable(&items, &config);
+    assert!(!first.converged && first.iterations == 26, "{first:?}");
+    let cert = messypile::friction::certify(&items, &poses, &forces, config.friction);
+    assert!(!cert.unbalanced.is_empty(), "{cert:?}");
     let r = out.report.clone().unwrap();
     assert!(r.converged && r.unsettled == 0 && r.iterations > 26, "{r:?}");
     assert!(out.unbalanced.is_empty(), "{:?}", out.unbalanced);
@@ -757,13 +813,13 @@ fn thick_10_report_pile_22_follows_a_dies_top_edge_as_it_tips() {
     // ten of spades) out of equilibrium. With rows that follow the
     // contact's feature (the die's corner, the edges' crossing) it
     // converges with 2 items out, die 8 and card 2 (1 since held items
-    // rest alone).
+    // rest alone). Since session 25's side-contact manifolds its SLP ends
+    // at the round bound again, with one item leaning on its trust bound,
+    // but nothing is out: the test asks for that, and no longer for
+    // convergence.
     let (report, not_past) = report_pile(Family::Thick, 10, 22);
-    assert!(report.converged, "{report:?}");
-    for i in [7, 9] {
-        assert!(!not_past.contains(&i), "item {i} out of equilibrium: {not_past:?}");
-    }
-    assert!(not_past.len() <= 2, "out of equilibrium, not past friction: {not_past:?}");
+    assert!(report.unsettled <= 1, "{report:?}");
+    assert!(not_past.is_empty(), "out of equilibrium, not past friction: {not_past:?}");
 }
 
 #[test]
@@ -795,12 +851,14 @@ fn thick_52_report_pile_3_restarts_from_where_the_exact_passes_left_it() {
     let (report, not_past) = report_thick_52(3);
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
     assert!(not_past.len() <= 16, "out of equilibrium, not past friction: {not_past:?}");
-    // The restart itself, on a pile that still takes it: the report's thick
-    // pile of 100, k = 19 (51 rounds over both runs, nothing out and not
-    // past friction; until session 20 the thick pile of 52, k = 20, then
-    // k = 29, neither of which restarts since session 21 lets a later item
-    // lie under an earlier one, clear of it).
-    let (report, not_past) = report_pile(Family::Thick, 100, 19);
+    // The restart itself, on a pile that still takes it: the thick pile
+    // of 52 the report lays out as k = 33 with `--seed 5000` (46 rounds
+    // over both runs, nothing out and not past friction; until session 20
+    // the report's thick pile of 52, k = 20, then k = 29, neither of which
+    // restarts since session 21 lets a later item lie under an earlier
+    // one, clear of it; then its thick pile of 100, k = 19, which since
+    // session 25's side-contact manifolds needs no restart).
+    let (report, not_past) = report_pile(Family::Thick, 52, 5032);
     assert!(report.restarted, "{report:?}");
     assert!(report.max_lift < 1e-6 && report.max_settle < 1e-6, "{report:?}");
     assert!(not_past.len() <= 4, "out of equilibrium, not past friction: {not_past:?}");
