@@ -238,14 +238,15 @@ test('mode believable reports the items not yet at rest (thick pile, seed 1)', (
 });
 
 test('mode believable says when it ran once more from where its exact passes left it', () => {
-  // The report's thick pile k = 19 of 100 (seed 20 × 0x9E3779B9 + 100):
-  // its first run ends with items the exact passes move; natively
-  // `BelievableReport::restarted` (tests/believable.rs; the thick pile of
-  // 52 k = 3 until session 15's side contacts, since which its first run
-  // suffices; k = 20 until session 20's feature rows and rest alone; k = 29
-  // until session 21, since which no thick pile of 52 the report lays out
-  // restarts).
-  const items = mp.scene('thick', 100, 20 * 0x9e3779b9 + 100);
+  // The thick pile of 52 the report lays out as k = 33 with `--seed 5000`
+  // (seed 5033 × 0x9E3779B9 + 52): its first run ends with items the
+  // exact passes move; natively `BelievableReport::restarted`
+  // (tests/believable.rs; the thick pile of 52 k = 3 until session 15's
+  // side contacts, since which its first run suffices; k = 20 until
+  // session 20's feature rows and rest alone; k = 29 until session 21;
+  // the report's thick pile of 100, k = 19, until session 25's
+  // side-contact manifolds).
+  const items = mp.scene('thick', 52, 5033 * 0x9e3779b9 + 52);
   const out = mp.layoutPile(items, { mode: 'believable' });
   assert.equal(out.report.restarted, true);
   assert.ok(out.report.maxSettle < 1e-6 && out.report.maxLift < 1e-6);
