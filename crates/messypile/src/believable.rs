@@ -1350,8 +1350,14 @@ pub const SIDE_MAX_NORMAL_Y: f64 = 0.5;
 /// 100 104, 105, 105, –; at 0.5 and 1 mm thick 10 12 and 12, thick 100 881
 /// and 847, but thick 200 (34 piles) 1 933 and 2 132 (3 039 and 3 190 over
 /// the three thick counts). The gap ([`SIDE_CONTACT_GAP_M`]) 1, 2 and 4 mm:
-/// thick 52 228, 225, 244; mixed 100 105 at each.
-pub const SIDE_CORNER_BAND_M: f64 = 0.0005;
+/// thick 52 228, 225, 244; mixed 100 105 at each. (Those with corner-pair
+/// rows.) With the manifold's rows (session 25; out of equilibrium with
+/// those reported past friction held, thick 52 + thick 100, 42 piles each,
+/// summed over `messypile report --seed` 1, 1000 and 5000): 0.1 mm 172,
+/// 0.15 mm 165, 0.25 mm 172, 0.5 mm 215, 1 mm 225. A narrower band makes a
+/// face that is not quite square to the axis an edge of it, which is what
+/// it touches with.
+pub const SIDE_CORNER_BAND_M: f64 = 0.00025;
 
 /// Rows "j's corners beyond i's along `axis`" (the separating axis of i and
 /// j, pointing from i to j), linearised in both items' θ: for every corner
@@ -1646,7 +1652,7 @@ fn build_rows_of(
                     piece.difference_into(si, &mut next);
                     let mut kept = from;
                     for q in from..next.len() {
-                        if next[q].area() >= min_area {
+                        if next[q].area() >= min_area && !narrow(&next[q]) {
                             next[kept] = next[q];
                             kept += 1;
                         }
@@ -1697,6 +1703,36 @@ pub const SIDE_FACE_TILT_SUM: f64 = core::f64::consts::FRAC_PI_4;
 /// dropped: a rigid bottom cannot dip measurably into a hole a millionth of
 /// its size (and the exact final pass is the backstop).
 pub const MIN_PIECE_FRACTION: f64 = 1e-6;
+
+/// Uncovered pieces narrower than this are dropped too, metres (0.4 mm;
+/// a piece's width taken as `2 · area / perimeter`, a strip's width, half
+/// a square's side). Every point of such a piece lies within the width of
+/// the edge of an item placed between the two, which lies on the lower
+/// item there, so the upper item's rigid bottom reaches the lower item in
+/// it only by dipping a covering item's thickness (a card's 0.3 mm at
+/// least) within 0.4 mm: leaning over 37° on what covers it. An aligned
+/// stack's jitter leaves such strips along every card's edges, and each
+/// kept one let the walk go on to the cards below and gave them rows
+/// (2 516 rows for the stack of 52, `examples/probe stack 52 1`; 1 019
+/// with this; 18 215 for the stack of 1 000, 69 417 before). Restoration
+/// and the exact final pass stay the backstop. Measured at 0.5 mm on the
+/// report's seeds (42 piles; 34 at 200), medians a pile: stacks of 52, 100
+/// and 200 4.2 → 2.2 ms, 9.8 → 5.5 ms, 17 → 7.0 ms; deals of 200 159 →
+/// 134 ms, fans of 200 827 → 771 ms; every measure of the deals and fans
+/// of 52 and 100 the same; out of equilibrium with those reported past
+/// friction held, thick 52 14 → 11, thick 100 56 → 45, mixed 100 8 → 8,
+/// deals of 200 2 → 1. At 0.5 mm one fan of 200 (the report's k = 31)
+/// took 11 897 LP exchanges, against 2 187 without: two rounds whose walk
+/// back from the warm start ran into thousands of exchanges; at 0.4 and
+/// 0.6 mm 1 179 and 2 635 (the walk's trouble is a lead, BENCHMARKS.md).
+pub const MIN_PIECE_WIDTH_M: f64 = 4e-4;
+
+/// Whether a piece is narrower than [`MIN_PIECE_WIDTH_M`].
+fn narrow(piece: &ConvexPolygon) -> bool {
+    let c = piece.corners();
+    let perimeter: f64 = (0..c.len()).map(|k| (c[(k + 1) % c.len()] - c[k]).length()).sum();
+    2.0 * piece.area() < MIN_PIECE_WIDTH_M * perimeter
+}
 
 /// Past this many uncovered pieces the bookkeeping stops subtracting (the
 /// rows then stay correct, only more numerous).
