@@ -1354,7 +1354,8 @@ pub const SIDE_MAX_NORMAL_Y: f64 = 0.5;
 /// rows.) With the manifold's rows (session 25; out of equilibrium with
 /// those reported past friction held, thick 52 + thick 100, 42 piles each,
 /// summed over `messypile report --seed` 1, 1000 and 5000): 0.1 mm 172,
-/// 0.15 mm 165, 0.25 mm 172, 0.5 mm 215, 1 mm 225. A narrower band makes a
+/// 0.15 mm 165, 0.25 mm 172, 0.5 mm 215, 1 mm 225 (corner-pair rows at
+/// 0.5 mm: 276). A narrower band makes a
 /// face that is not quite square to the axis an edge of it, which is what
 /// it touches with.
 pub const SIDE_CORNER_BAND_M: f64 = 0.00025;
