@@ -300,6 +300,7 @@ pub fn manifold(upper: &NearFeature, lower: &NearFeature, out: &mut [ManifoldPoi
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::polygon::ConvexPolygon;
 
     fn square(cx: f64, cz: f64, h: f64) -> [Vec2; 8] {
         let mut p = [Vec2::ZERO; 8];
@@ -431,6 +432,67 @@ mod tests {
         assert_eq!(m.len(), 1);
         let (a, b) = (position(&pu, &m[0].upper), position(&pl, &m[0].lower));
         assert!((a.x - 1.0).abs() < 1e-12 && (b.x - 4.0).abs() < 1e-12, "{a:?} {b:?}");
+    }
+
+    fn rectangle((cx, cz, w, h, angle): (f64, f64, f64, f64, f64)) -> [Vec2; 8] {
+        // A rotation by a rational parametrisation (no trigonometry).
+        let t = angle;
+        let (c, s) = ((1.0 - t * t) / (1.0 + t * t), 2.0 * t / (1.0 + t * t));
+        let mut p = [Vec2::ZERO; 8];
+        for (k, (dx, dz)) in [(-w, -h), (w, -h), (w, h), (-w, h)].into_iter().enumerate() {
+            p[k] = Vec2::new(cx + c * dx - s * dz, cz + s * dx + c * dz);
+        }
+        p
+    }
+
+    fn distance_to(f: &NearFeature, q: Vec2) -> f64 {
+        (f.nearest(q).0 - q).length()
+    }
+
+    fn shape() -> impl Strategy<Value = (f64, f64, f64, f64, f64)> {
+        (-2.0..2.0f64, -2.0..2.0f64, 0.05..1.5f64, 0.05..1.5f64, -3.0..3.0f64)
+    }
+
+    use proptest::prelude::*;
+
+    proptest! {
+        /// Every manifold point is a point of both features; where they
+        /// meet, the two points over it coincide; where they do not, the
+        /// one pair is no farther apart than the features' vertices are
+        /// from each other; and two faces' manifold spans their
+        /// intersection's area (`ConvexPolygon::intersection`).
+        #[test]
+        fn manifold_points_lie_on_both_features(a in shape(), b in shape(), ka in 0usize..3, kb in 0usize..3) {
+            let (pu, pl) = (rectangle(a), rectangle(b));
+            let pick = [&[0usize][..], &[0, 1][..], &[0, 1, 2, 3][..]];
+            let (u, l) = (NearFeature::new(&pu, pick[ka]).unwrap(), NearFeature::new(&pl, pick[kb]).unwrap());
+            let m = run(&u, &l);
+            prop_assert!(!m.is_empty() && m.len() <= MAX_VERTICES);
+            let meet = m.iter().all(|p| (position(&pu, &p.upper) - position(&pl, &p.lower)).length() < 1e-9);
+            for p in &m {
+                let (qu, ql) = (position(&pu, &p.upper), position(&pl, &p.lower));
+                prop_assert!(distance_to(&u, qu) <= 2.0 * ON_FEATURE_M, "{qu:?} off the upper feature");
+                prop_assert!(distance_to(&l, ql) <= 2.0 * ON_FEATURE_M, "{ql:?} off the lower feature");
+            }
+            if !meet {
+                prop_assert_eq!(m.len(), 1);
+                let gap = (position(&pu, &m[0].upper) - position(&pl, &m[0].lower)).length();
+                prop_assert!(gap > ON_FEATURE_M, "apart by {gap} yet not meeting");
+                for &v in u.vertices() {
+                    prop_assert!(distance_to(&l, v) >= gap - 1e-12);
+                }
+                for &v in l.vertices() {
+                    prop_assert!(distance_to(&u, v) >= gap - 1e-12);
+                }
+            }
+            if ka == 2 && kb == 2 {
+                let (qa, qb) = (ConvexPolygon::new(&pu[..4]).unwrap(), ConvexPolygon::new(&pl[..4]).unwrap());
+                let inter = qa.intersection(&qb).map_or(0.0, |p| p.area());
+                let pts: Vec<Vec2> = m.iter().map(|p| position(&pu, &p.upper)).collect();
+                let hull = if pts.len() >= 3 { ConvexPolygon::hull(&pts).map_or(0.0, |p| p.area()) } else { 0.0 };
+                prop_assert!((hull - inter).abs() <= 1e-9 * (1.0 + inter), "manifold area {hull}, intersection {inter}");
+            }
+        }
     }
 
     #[test]
