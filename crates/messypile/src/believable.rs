@@ -740,6 +740,12 @@ pub struct PileState {
     /// same configuration keeps a cluster that its items still form,
     /// unchanged, as it was.
     pub(crate) kept: Option<(Config, Vec<ClusterRecord>)>,
+    /// Per item, what a cold start of its component was measured to cost
+    /// (`ColdStart::cost`, exchanges per item times their factor; `None`
+    /// before one had). A layout from this state budgets its warm walks by
+    /// it: without a measure a walk is unbounded, and a card dropped on a
+    /// stack of 200 walked 187 exchanges where the cold start takes 33.
+    cold: Vec<Option<f64>>,
 }
 
 /// One cluster of a layout, as its state records it: its members
@@ -778,6 +784,9 @@ impl PileState {
             s.th[*i] = *th;
         }
         s.rebased.sort_by_key(|c| c.0);
+        // A second layout measures its own cold starts (as before session
+        // 25: the first layout's measures would change its walks).
+        s.cold.iter_mut().for_each(|c| *c = None);
         let is_changed = |i: usize| changed.iter().any(|c| c.0 == i);
         s.active.retain(|&(kind, up)| {
             !is_changed(up)
@@ -792,7 +801,8 @@ impl PileState {
     /// The state of `items` at the planes `th`, none re-based, with no
     /// rows held over (a next layout starts their LP cold).
     fn without_rows(items: Vec<Item>, th: Vec<Theta>) -> Self {
-        Self { items, rebased: Vec::new(), th, active: Vec::new(), kept: None }
+        let cold = vec![None; items.len()];
+        Self { items, rebased: Vec::new(), th, active: Vec::new(), kept: None, cold }
     }
 
     /// The parts of this state the layouts of `items`' clusters start
@@ -814,6 +824,7 @@ impl PileState {
                 at[i] = (k, local);
                 part.items.push(self.items[i].clone());
                 part.th.push(self.th[i]);
+                part.cold.push(self.cold.get(i).copied().flatten());
             }
             parts.push(part);
         }
@@ -841,6 +852,9 @@ impl PileState {
         for (members, part) in parts {
             for (k, th) in part.th.iter().enumerate() {
                 s.th[members[k]] = *th;
+            }
+            for (k, c) in part.cold.iter().enumerate() {
+                s.cold[members[k]] = *c;
             }
             s.rebased.extend(part.rebased.into_iter().map(|(k, face, item)| (members[k], face, item)));
             let global = |k: usize| members.get(k).copied();
@@ -2214,6 +2228,18 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         cost: vec![f64::NAN; n],
         flat: true,
     };
+    // A layout from a state budgets its walks by the state's measures of
+    // the cold start (`PileState::cold`); an item the state lacks, by the
+    // mean of those it has (from scratch, nothing changes).
+    if let Some(s) = start.filter(|_| reused > 0) {
+        let known: Vec<f64> = s.cold.iter().take(reused).flatten().copied().collect();
+        if !known.is_empty() {
+            let mean = known.iter().sum::<f64>() / known.len() as f64;
+            for (i, c) in cold.cost.iter_mut().enumerate() {
+                *c = if i < reused { s.cold.get(i).copied().flatten().unwrap_or(mean) } else { mean };
+            }
+        }
+    }
     let mut rows = Vec::new();
     let mut kinds = Vec::new();
     // The rows at the candidate poses (built to judge it; the next round's
@@ -2557,6 +2583,7 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         th: th.to_vec(),
         active: forces.iter().filter(|&&(id, _)| id < rows.len()).map(|&(id, _)| (kinds[id], rows[id].up)).collect(),
         kept: None,
+        cold: cold.cost.iter().map(|&c| (!c.is_nan()).then_some(c)).collect(),
     };
     // A polished pile leaves its frictionless optimum (the poses and rows
     // before the polish): the next layout's plane phase starts at its own

@@ -141,3 +141,28 @@ proptest! {
         prop_assert!(poses.iter().all(|p| p.is_finite()));
     }
 }
+
+#[test]
+fn a_card_dropped_on_a_stack_walks_no_longer_than_a_cold_start_would() {
+    // `Family::Stack.generate(200, 1)` laid out, then a poker card across
+    // its item 100. A layout from a state had no measure of the cold
+    // start, so its warm walk was unbounded: 187 exchanges (a stack of
+    // 1 000: 2 569), where a layout of the 201 cards from scratch takes 33
+    // in all. The state now carries the measure (`PileState`), the walk is
+    // abandoned for the cold start at it: 52 (1 000: 105).
+    let items = Family::Stack.generate(200, 1);
+    let base = layout(items.clone(), &believable()).unwrap();
+    let p = items[100].pose;
+    let mut more = items.clone();
+    more.push(Item::new("drop", Pose2::new(p.x + 0.01, p.z + 0.005, p.yaw + 0.3), messypile::poker_card_box()));
+    let scratch = layout(more.clone(), &believable()).unwrap().report.unwrap();
+    let out = layout_from(&base, more.clone(), &believable()).unwrap();
+    let r = out.report.clone().unwrap();
+    assert_eq!(r.reused, 200, "{r:?}");
+    assert!(r.pivots <= 2 * scratch.pivots, "from the state {r:?}, from scratch {scratch:?}");
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&more, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let e = equilibrium_holding(&more, &poses, EquilibriumParams::default(), &out.past_friction);
+    assert!(e.not_in_equilibrium.is_empty(), "{:?}", e.not_in_equilibrium);
+}
