@@ -1132,15 +1132,7 @@ fn faces(item: &Item, th: Theta, corners_at_all_poses: bool) -> Faces {
     for axis in 0..3 {
         for positive in [false, true] {
             let idx = face_corners(axis, positive);
-            let mut ln = Vec3::ZERO;
-            match axis {
-                0 => ln.x = 1.0,
-                1 => ln.y = 1.0,
-                _ => ln.z = 1.0,
-            }
-            if !positive {
-                ln = -ln;
-            }
+            let ln = face_normal(axis, positive);
             let n = poses[0].transform_vector(ln);
             if n.y.abs() < FACE_MIN_NORMAL_Y {
                 continue;
@@ -1183,17 +1175,24 @@ const TOP_FACE: usize = 3;
 /// the face's outward one.
 fn face_plane(item: &Item, pose: Pose3, id: usize) -> Plane {
     let (axis, positive) = (id / 2, id % 2 == 1);
+    let corner = item.bbox.corners()[face_corners(axis, positive)[0]];
+    Plane::from_point_normal(pose.transform_point(corner), pose.transform_vector(face_normal(axis, positive)))
+}
+
+/// The outward normal, in the box's frame, of its face across `axis`
+/// (0, 1, 2: x, y, z) on the `positive` side.
+fn face_normal(axis: usize, positive: bool) -> Vec3 {
     let mut ln = Vec3::ZERO;
     match axis {
         0 => ln.x = 1.0,
         1 => ln.y = 1.0,
         _ => ln.z = 1.0,
     }
-    if !positive {
-        ln = -ln;
+    if positive {
+        ln
+    } else {
+        -ln
     }
-    let corner = item.bbox.corners()[face_corners(axis, positive)[0]];
-    Plane::from_point_normal(pose.transform_point(corner), pose.transform_vector(ln))
 }
 
 /// Convex hull of the projected corners, as a polygon.
