@@ -1373,10 +1373,11 @@ pub const SIDE_MAX_NORMAL_Y: f64 = 0.5;
 /// it touches with.
 pub const SIDE_CORNER_BAND_M: f64 = 0.00025;
 
-/// Rows "j's corners beyond i's along `axis`" (the separating axis of i and
-/// j, pointing from i to j), linearised in both items' θ: for every corner
-/// of j near its lowest along the axis and every corner of i near its
-/// highest ([`SIDE_CORNER_BAND_M`]).
+/// Rows "j beyond i along `axis`" (the separating axis of i and j,
+/// pointing from i to j), linearised in both items' θ: one at each vertex
+/// of the contact manifold (`crate::manifold`) of j's corners near its
+/// lowest along the axis and i's near its highest ([`SIDE_CORNER_BAND_M`]),
+/// each the gap between the two boxes' material points over the vertex.
 fn push_side_rows(
     items: &[Item],
     i: usize,
