@@ -69,6 +69,11 @@ pub struct FeaturePoint {
 }
 
 impl FeaturePoint {
+    /// Box corner `c` alone.
+    fn corner(c: usize) -> Self {
+        Self { corners: [c, 0, 0], weights: [1.0, 0.0, 0.0], len: 1 }
+    }
+
     /// The same combination of `values` (one per box corner).
     #[must_use]
     pub fn combine(&self, values: &[Vec3; 8]) -> Vec3 {
@@ -132,11 +137,10 @@ impl NearFeature {
     #[must_use]
     pub fn nearest(&self, q: Vec2) -> (Vec2, FeaturePoint) {
         let v = self.vertices();
-        let at = |k: usize| FeaturePoint { corners: [self.corner[k], 0, 0], weights: [1.0, 0.0, 0.0], len: 1 };
         if v.len() >= 3 && self.contains(q) {
             return (q, self.interpolate(q));
         }
-        let mut best = (v[0], at(0), (q - v[0]).length_squared());
+        let mut best = (v[0], FeaturePoint::corner(self.corner[0]), (q - v[0]).length_squared());
         for (a, b) in self.edges() {
             let (p, t) = nearest_on_segment(v[a], v[b], q);
             let d = (q - p).length_squared();
@@ -151,6 +155,10 @@ impl NearFeature {
 
     /// Whether `q` lies within [`ON_FEATURE_M`] of the feature.
     fn touches(&self, q: Vec2) -> bool {
+        // Inside a polygon: no need for the point's weights.
+        if self.len >= 3 && self.contains(q) {
+            return true;
+        }
         let (p, _) = self.nearest(q);
         (q - p).length_squared() <= ON_FEATURE_M * ON_FEATURE_M
     }
@@ -193,8 +201,7 @@ impl NearFeature {
     fn nearest_vertex(&self, q: Vec2) -> FeaturePoint {
         let v = self.vertices();
         let k = (0..v.len()).min_by(|&a, &b| (q - v[a]).length_squared().total_cmp(&(q - v[b]).length_squared()));
-        let k = k.unwrap_or(0);
-        FeaturePoint { corners: [self.corner[k], 0, 0], weights: [1.0, 0.0, 0.0], len: 1 }
+        FeaturePoint::corner(self.corner[k.unwrap_or(0)])
     }
 
     /// The point of the feature over `q`, which lies on it or within
@@ -254,9 +261,9 @@ pub fn manifold(upper: &NearFeature, lower: &NearFeature, out: &mut [ManifoldPoi
             push(v, &mut n);
         }
     }
+    let (pu, pl) = (upper.vertices(), lower.vertices());
     for (a, b) in upper.edges() {
         for (c, d) in lower.edges() {
-            let (pu, pl) = (upper.vertices(), lower.vertices());
             if let Some(p) = crossing(pu[a], pu[b], pl[c], pl[d]) {
                 push(p, &mut n);
             }
