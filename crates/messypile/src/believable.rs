@@ -3012,7 +3012,6 @@ fn settle_down(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
     // without it, the same bits; tested.)
     let flat: Vec<Bounds2> = aabbs.iter().map(|(lo, hi)| (Vec2::new(lo.x, lo.z), Vec2::new(hi.x, hi.z))).collect();
     let grid = indexed.then(|| Grid::new(&flat));
-    let mut near: Vec<usize> = Vec::new();
     let mut largest = 0.0f64;
     // An earlier item can come to rest on a later one beside it (they touch
     // without overlapping in the table plane); when that later one settles,
@@ -3025,38 +3024,40 @@ fn settle_down(items: &[Item], poses: &mut [Pose3], indexed: bool) -> f64 {
                 continue;
             }
             let (lo_j, hi_j) = aabbs[j];
-            // Most recent first: what j rests on is usually just below it
-            // in the order, and once the drop is within the tolerance j
-            // stays. A box whose top is `gap` below j's bottom stops it no
-            // sooner than `gap`. (The minimum is the same in any order.)
-            near.clear();
+            // The earlier boxes most recent first, then the later ones:
+            // what j rests on is usually just below it in the order, and
+            // once the drop is within the tolerance j stays, so the stream
+            // stops (j does not move whatever the rest would say: the same
+            // bits in any order). Later boxes first, as until session 26,
+            // walked the whole of a stack above each of its cards: O(N²).
+            // A box whose top is `gap` below j's bottom stops it no sooner
+            // than `gap`.
+            let mut meet = |i: usize| {
+                let (lo_i, hi_i) = aabbs[i];
+                if overlap_xz(aabbs[i], aabbs[j]) && lo_i.y <= hi_j.y && lo_j.y - hi_i.y < drop {
+                    if let Some(t) = crate::check::drop_onto(&boxes[j], &boxes[i]) {
+                        drop = drop.min(t);
+                    }
+                }
+                drop > SETTLE_TOLERANCE_M
+            };
             match &grid {
                 Some(g) => {
-                    g.later(&flat, j, |i| {
-                        near.push(i);
-                        true
-                    });
-                    near.reverse();
+                    let mut going = true;
                     g.earlier(&flat, j, |i| {
-                        near.push(i);
-                        true
+                        going = meet(i);
+                        going
                     });
+                    if going {
+                        g.later(&flat, j, &mut meet);
+                    }
                 }
-                None => near.extend((0..items.len()).rev().filter(|&i| i != j)),
-            }
-            for &i in &near {
-                if drop <= SETTLE_TOLERANCE_M {
-                    break;
-                }
-                let (lo_i, hi_i) = aabbs[i];
-                if !overlap_xz(aabbs[i], aabbs[j]) || lo_i.y > hi_j.y {
-                    continue;
-                }
-                if lo_j.y - hi_i.y >= drop {
-                    continue;
-                }
-                if let Some(t) = crate::check::drop_onto(&boxes[j], &boxes[i]) {
-                    drop = drop.min(t);
+                None => {
+                    for i in (0..j).rev().chain(j + 1..items.len()) {
+                        if !meet(i) {
+                            break;
+                        }
+                    }
                 }
             }
             if drop > SETTLE_TOLERANCE_M {
@@ -3098,20 +3099,22 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool, along_normal: 
     let mut max_lift = 0.0f64;
     let mut boxes: Vec<Obb> = items.iter().zip(poses.iter()).map(|(it, &p)| Obb::new(it, p)).collect();
     let mut aabbs: Vec<(Vec3, Vec3)> = boxes.iter().map(Obb::aabb).collect();
-    let flat = |(lo, hi): (Vec3, Vec3)| (lo.xz(), hi.xz());
-    // Lifting translates a box and never turns it, so its extents in the
-    // table plane are those it starts with: the finished boxes join a grid
-    // sized by them. (The callers below take a maximum over the candidates,
-    // whatever their order: the same bits with the index or without; tested.)
-    let mut grid = indexed.then(|| GrowingGrid::new(&aabbs.iter().copied().map(flat).collect::<Vec<_>>()));
+    // Lifting translates a box and never turns it, so its extents are
+    // those it starts with: the finished boxes join a grid sized by them.
+    // (The callers below take a maximum over the candidates, whatever their
+    // order: the same bits with the index or without; tested.)
+    let mut grid = indexed.then(|| GrowingGrid::new(&aabbs));
     let mut near: Vec<usize> = Vec::new();
-    let candidates = |grid: &mut Option<GrowingGrid>, b: (Vec3, Vec3), j: usize, out: &mut Vec<usize>| match grid {
-        Some(g) => g.near(&flat(b), out),
-        None => {
-            out.clear();
-            out.extend(0..j);
-        }
-    };
+    // The finished boxes that can meet bounds `b` (`column`: at any height).
+    let candidates =
+        |grid: &mut Option<GrowingGrid>, b: (Vec3, Vec3), j: usize, column: bool, out: &mut Vec<usize>| match grid {
+            Some(g) if column => g.near_column(&b, out),
+            Some(g) => g.near(&b, out),
+            None => {
+                out.clear();
+                out.extend(0..j);
+            }
+        };
     for j in 0..items.len() {
         let n = poses[j].up();
         let mut total = 0.0;
@@ -3124,7 +3127,7 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool, along_normal: 
             let start = poses[j].position;
             let mut moved = 0.0;
             for _round in 0..LIFT_ROUNDS {
-                candidates(&mut grid, aabbs[j], j, &mut near);
+                candidates(&mut grid, aabbs[j], j, false, &mut near);
                 match clearing_step(&boxes, &aabbs, j, &near, dir) {
                     Some(0.0) => {
                         clear = true;
@@ -3153,7 +3156,7 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool, along_normal: 
             // Straight up above everything it meets; the settling pass
             // lowers it exactly onto the first thing below.
             let mut top = 0.0f64;
-            candidates(&mut grid, aabbs[j], j, &mut near);
+            candidates(&mut grid, aabbs[j], j, true, &mut near);
             for &i in &near {
                 if overlap_xz(aabbs[i], aabbs[j]) {
                     top = top.max(aabbs[i].1.y);
@@ -3166,7 +3169,7 @@ fn lift_clear(items: &[Item], poses: &mut [Pose3], indexed: bool, along_normal: 
             total += d;
         }
         if let Some(g) = grid.as_mut() {
-            g.insert(j, &flat(aabbs[j]));
+            g.insert(j, &aabbs[j]);
         }
         max_lift = max_lift.max(total);
     }

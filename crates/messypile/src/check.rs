@@ -279,24 +279,38 @@ pub struct Contact {
 #[must_use]
 pub fn overlapping_pairs(boxes: &[Obb], margin: f64) -> Vec<(usize, usize)> {
     let bounds: Vec<(Vec3, Vec3)> = boxes.iter().map(Obb::aabb).collect();
+    let lo = |i: usize, axis: usize| bounds[i].0.to_array()[axis];
+    let hi = |i: usize, axis: usize| bounds[i].1.to_array()[axis] + margin;
+    // Swept along the axis whose intervals overlap in the fewest pairs: x
+    // in a deal, y in a tall stack, whose boxes all overlap in x and z (a
+    // sweep along x visited all N²/2 pairs of the stack of 10 000). The
+    // pairs kept overlap on all three axes, whichever is swept, and come
+    // out sorted: the same output.
+    let axis = (0..3).min_by_key(|&a| overlaps_on_axis(bounds.len(), |i| lo(i, a), |i| hi(i, a))).unwrap_or(0);
+    let (b, c) = ((axis + 1) % 3, (axis + 2) % 3);
     let mut pairs = Vec::new();
     crate::spatial::sweep_axis(
         boxes.len(),
-        |i| bounds[i].0.x,
-        |i| bounds[i].1.x + margin,
+        |i| lo(i, axis),
+        |i| hi(i, axis),
         |i, j| {
-            let ((lo_i, hi_i), (lo_j, hi_j)) = (bounds[i], bounds[j]);
-            if lo_j.y <= hi_i.y + margin
-                && lo_i.y <= hi_j.y + margin
-                && lo_j.z <= hi_i.z + margin
-                && lo_i.z <= hi_j.z + margin
-            {
+            if lo(j, b) <= hi(i, b) && lo(i, b) <= hi(j, b) && lo(j, c) <= hi(i, c) && lo(i, c) <= hi(j, c) {
                 pairs.push((i.min(j), i.max(j)));
             }
         },
     );
     pairs.sort_unstable();
     pairs
+}
+
+/// How many pairs `i < j` of `0..n` have intervals `[lo, hi]` that overlap
+/// or touch: all pairs less those where one interval ends before the other
+/// starts, counted by bisection over the sorted ends, O(n log n).
+fn overlaps_on_axis(n: usize, lo: impl Fn(usize) -> f64, hi: impl Fn(usize) -> f64) -> u64 {
+    let mut ends: Vec<f64> = (0..n).map(&hi).collect();
+    ends.sort_unstable_by(f64::total_cmp);
+    let apart: u64 = (0..n).map(|j| ends.partition_point(|&h| h < lo(j)) as u64).sum();
+    (n as u64 * n.saturating_sub(1) as u64 / 2).saturating_sub(apart)
 }
 
 /// Points of the contact region of two boxes grown by `tol`: the endpoints

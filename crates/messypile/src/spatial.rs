@@ -5,8 +5,8 @@
 //! The solvers use [`Grid`]: a uniform grid over axis-aligned bounds in
 //! `(x, z)` that streams one item's overlapping neighbours at a time, so
 //! memory stays O(N) however dense the pile; [`GrowingGrid`] is its
-//! counterpart for a pass whose items' bounds are final one at a time
-//! (mode `believable`'s exact lift). [`sweep_axis`] is a
+//! counterpart in space for a pass whose items' bounds are final one at a
+//! time (mode `believable`'s exact lift). [`sweep_axis`] is a
 //! sort-and-sweep (Baraff 1992, the one-axis form: sort by the low `x`, and
 //! for each item scan forward while the next low `x` is within its high
 //! `x`), used by [`crate::check::overlapping_pairs`], where the pairs are
@@ -17,7 +17,7 @@
 //! ([`crate::Config::spatial_index`], tested). The pairwise sweep in 2D
 //! (`neighbours`) stays as the tests' oracle for the grid.
 
-use crate::geom::Vec2;
+use crate::geom::{Vec2, Vec3};
 use crate::item::Item;
 
 /// Axis-aligned bounds in the table plane: `(low, high)` corners.
@@ -230,18 +230,26 @@ impl Grid {
     }
 }
 
-/// A grid that items join one at a time, for a pass that finishes items in
-/// order and asks, for the next one, which finished ones can overlap it
-/// (mode `believable`'s exact lift: a box's bounds are final only once it
-/// is lifted). Its cells are as large as the largest of the extents given
-/// at the start, which must bound every item's extent from then on (the
-/// lift translates boxes, it never turns them), so an item lies in at most
-/// 2 × 2 cells. A sorted map of cells, not a hash map: nothing depends on a
-/// hash order.
+/// Axis-aligned bounds in space: `(low, high)` corners.
+pub type Bounds3 = (Vec3, Vec3);
+
+/// A grid in space that items join one at a time, for a pass that finishes
+/// items in order and asks, for the next one, which finished ones can meet
+/// it (mode `believable`'s exact lift: a box's bounds are final only once
+/// it is lifted). Its cells are, on each axis, as large as the largest
+/// extent on that axis of the bounds given at the start, which must bound
+/// every item's extents from then on (the lift translates boxes, it never
+/// turns them), so an item lies in at most 2 × 2 × 2 cells. Cells in
+/// height as well as in the table plane: in a stack every box shares the
+/// table-plane cells of every other, and a query by the table plane alone
+/// returned them all, O(N²) over the pass (the stack of 3 000 cards:
+/// 15.9 % of its instructions in the plane grid's queries, session 26).
+/// A sorted map of cells, keyed `(x, z, y)` so that a column of cells is
+/// one range, not a hash map: nothing depends on a hash order.
 #[derive(Clone, Debug)]
 pub struct GrowingGrid {
-    cell: f64,
-    cells: std::collections::BTreeMap<(i64, i64), Vec<usize>>,
+    cell: Vec3,
+    cells: std::collections::BTreeMap<(i64, i64, i64), Vec<usize>>,
     /// The last query that returned each item (so each comes once).
     seen: Vec<usize>,
     query: usize,
@@ -249,20 +257,35 @@ pub struct GrowingGrid {
 }
 
 impl GrowingGrid {
-    /// An empty grid for `extents.len()` items, with cells as large as the
-    /// largest of `extents`.
+    /// An empty grid for `extents.len()` items, with cells on each axis as
+    /// large as the largest extent of `extents` on it.
     #[must_use]
-    pub fn new(extents: &[Bounds2]) -> Self {
-        let cell = largest_extent(extents.iter().copied());
+    pub fn new(extents: &[Bounds3]) -> Self {
+        let largest = |axis: fn(Vec3) -> f64| {
+            extents.iter().fold(0.0f64, |m, &(lo, hi)| m.max(axis(hi) - axis(lo))).max(f64::MIN_POSITIVE)
+        };
+        let cell = Vec3::new(largest(|v| v.x), largest(|v| v.y), largest(|v| v.z));
         Self { cell, cells: std::collections::BTreeMap::new(), seen: vec![0; extents.len()], query: 0, joined: 0 }
     }
 
+    /// The cells `(low, high)` that bounds `b` cover, as `(x, z, y)`.
+    fn span(&self, (lo, hi): &Bounds3) -> ((i64, i64, i64), (i64, i64, i64)) {
+        // Saturating casts keep the span monotone in the bounds, so it
+        // covers them whatever the coordinates (a far item shares a cell
+        // with more items, never with fewer).
+        let c = |v: f64, cell: f64| libm::floor(v / cell) as i64;
+        let key = |p: Vec3| (c(p.x, self.cell.x), c(p.z, self.cell.z), c(p.y, self.cell.y));
+        (key(*lo), key(*hi))
+    }
+
     /// Item `i` joins with bounds `b`.
-    pub fn insert(&mut self, i: usize, b: &Bounds2) {
-        let ((x0, z0), (x1, z1)) = cell_span(self.cell, b);
+    pub fn insert(&mut self, i: usize, b: &Bounds3) {
+        let ((x0, z0, y0), (x1, z1, y1)) = self.span(b);
         for cx in x0..=x1 {
             for cz in z0..=z1 {
-                self.cells.entry((cx, cz)).or_default().push(i);
+                for cy in y0..=y1 {
+                    self.cells.entry((cx, cz, cy)).or_default().push(i);
+                }
             }
         }
         self.joined += 1;
@@ -271,30 +294,41 @@ impl GrowingGrid {
     /// The items joined so far that share a cell with bounds `b` (a
     /// superset of those whose bounds overlap or touch `b`), into `out`, in
     /// no particular order.
-    pub fn near(&mut self, b: &Bounds2, out: &mut Vec<usize>) {
+    pub fn near(&mut self, b: &Bounds3, out: &mut Vec<usize>) {
+        let ((x0, z0, y0), (x1, z1, y1)) = self.span(b);
+        self.gather((x0, z0, x1, z1), Some((y0, y1)), out);
+    }
+
+    /// The items joined so far that share a column of cells with bounds
+    /// `b` at any height (a superset of those whose bounds overlap or touch
+    /// `b` in the table plane), into `out`, in no particular order.
+    pub fn near_column(&mut self, b: &Bounds3, out: &mut Vec<usize>) {
+        let ((x0, z0, _), (x1, z1, _)) = self.span(b);
+        self.gather((x0, z0, x1, z1), None, out);
+    }
+
+    fn gather(&mut self, (x0, z0, x1, z1): (i64, i64, i64, i64), ys: Option<(i64, i64)>, out: &mut Vec<usize>) {
         out.clear();
         self.query += 1;
-        let ((x0, z0), (x1, z1)) = cell_span(self.cell, b);
+        let count = |a: i64, b: i64| b.saturating_sub(a) as u128 + 1;
+        let cells = count(x0, x1) * count(z0, z1) * ys.map_or(1, |(y0, y1)| count(y0, y1));
+        let (seen, query) = (&mut self.seen, self.query);
+        let mut fresh = |i: usize| {
+            let new = seen[i] != query;
+            seen[i] = query;
+            new
+        };
         // Bounds far larger than the cells (not what the grid is for):
         // every item joined, without walking empty cells.
-        let cells = (x1.saturating_sub(x0) as u128 + 1) * (z1.saturating_sub(z0) as u128 + 1);
         if cells > self.joined as u128 {
-            out.extend(self.cells.values().flatten().copied().filter(|&i| {
-                let fresh = self.seen[i] != self.query;
-                self.seen[i] = self.query;
-                fresh
-            }));
+            out.extend(self.cells.values().flatten().copied().filter(|&i| fresh(i)));
             return;
         }
         for cx in x0..=x1 {
             for cz in z0..=z1 {
-                if let Some(list) = self.cells.get(&(cx, cz)) {
-                    for &i in list {
-                        if self.seen[i] != self.query {
-                            self.seen[i] = self.query;
-                            out.push(i);
-                        }
-                    }
+                let (y0, y1) = ys.unwrap_or((i64::MIN, i64::MAX));
+                for list in self.cells.range((cx, cz, y0)..=(cx, cz, y1)).map(|(_, l)| l) {
+                    out.extend(list.iter().copied().filter(|&i| fresh(i)));
                 }
             }
         }
@@ -309,11 +343,21 @@ mod tests {
         (Vec2::new(x0, z0), Vec2::new(x1, z1))
     }
 
+    fn b3(lo: (f64, f64, f64), hi: (f64, f64, f64)) -> Bounds3 {
+        (Vec3::new(lo.0, lo.1, lo.2), Vec3::new(hi.0, hi.1, hi.2))
+    }
+
     #[test]
     fn growing_grid_returns_each_joined_neighbour_once() {
-        // Cells 1 wide; item 0 spans four cells, item 1 touches it, item 2
-        // is far away, item 3 (in cell (0, 0) only) has not joined.
-        let bounds = [b(0.5, 0.5, 1.5, 1.5), b(1.5, 0.0, 2.5, 1.0), b(9.0, 9.0, 10.0, 10.0), b(0.0, 0.0, 0.9, 0.9)];
+        // Cells 1 wide on every axis; item 0 spans eight cells, item 1
+        // touches it, item 2 is far away, item 3 (in cell (0, 0, 0) only)
+        // has not joined.
+        let bounds = [
+            b3((0.5, 0.5, 0.5), (1.5, 1.5, 1.5)),
+            b3((1.5, 0.0, 0.0), (2.5, 1.0, 1.0)),
+            b3((9.0, 9.0, 9.0), (10.0, 10.0, 10.0)),
+            b3((0.0, 0.0, 0.0), (0.9, 0.9, 0.9)),
+        ];
         let mut g = GrowingGrid::new(&bounds);
         for (i, bi) in bounds.iter().enumerate().take(3) {
             g.insert(i, bi);
@@ -322,13 +366,34 @@ mod tests {
         g.near(&bounds[3], &mut out);
         out.sort_unstable();
         assert_eq!(out, vec![0], "only item 0 shares a cell with item 3");
-        g.near(&b(1.2, 0.2, 1.8, 0.8), &mut out);
+        g.near(&b3((1.2, 0.2, 0.2), (1.8, 0.8, 0.8)), &mut out);
         out.sort_unstable();
         assert_eq!(out, vec![0, 1], "both, once each, though they share cells");
         // Bounds spanning more cells than items joined: every item.
-        g.near(&b(-100.0, -100.0, 100.0, 100.0), &mut out);
+        g.near(&b3((-100.0, -100.0, -100.0), (100.0, 100.0, 100.0)), &mut out);
         out.sort_unstable();
         assert_eq!(out, vec![0, 1, 2]);
+    }
+
+    #[test]
+    fn growing_grid_keeps_a_stack_apart_by_height() {
+        // A stack of 100 flat boxes 0.01 high: a box meets only those a
+        // cell of height from it (cells as tall as the tallest box), and a
+        // column query meets every one.
+        let bounds: Vec<Bounds3> =
+            (0..100).map(|k| b3((0.0, 0.01 * f64::from(k), 0.0), (1.0, 0.01 * f64::from(k + 1), 1.0))).collect();
+        let mut g = GrowingGrid::new(&bounds);
+        for (i, bi) in bounds.iter().enumerate().take(99) {
+            g.insert(i, bi);
+        }
+        let mut out = Vec::new();
+        g.near(&bounds[99], &mut out);
+        out.sort_unstable();
+        assert!(out.contains(&98), "the box it touches: {out:?}");
+        assert!(out.len() <= 3, "boxes a cell apart in height or more are not near: {out:?}");
+        g.near_column(&bounds[99], &mut out);
+        out.sort_unstable();
+        assert_eq!(out, (0..99).collect::<Vec<_>>());
     }
 
     #[test]

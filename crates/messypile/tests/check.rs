@@ -401,3 +401,40 @@ proptest! {
         }
     }
 }
+
+/// Every pair whose bounds (grown by `margin`) overlap on all three axes,
+/// by testing every pair: the oracle of `overlapping_pairs`.
+fn brute_force_pairs(boxes: &[Obb], margin: f64) -> Vec<(usize, usize)> {
+    let bounds: Vec<(Vec3, Vec3)> = boxes.iter().map(Obb::aabb).collect();
+    let mut pairs = Vec::new();
+    for j in 0..boxes.len() {
+        for i in 0..j {
+            let ((lo_i, hi_i), (lo_j, hi_j)) = (bounds[i], bounds[j]);
+            let meet = |a: usize| {
+                let (li, hi, lj, hj) = (lo_i.to_array()[a], hi_i.to_array()[a], lo_j.to_array()[a], hi_j.to_array()[a]);
+                lj <= hi + margin && li <= hj + margin
+            };
+            if (0..3).all(meet) {
+                pairs.push((i, j));
+            }
+        }
+    }
+    pairs.sort_unstable();
+    pairs
+}
+
+#[test]
+fn overlapping_pairs_are_every_pair_whatever_axis_it_sweeps() {
+    // A deal (spread in the table plane: swept along x or z), a stack (its
+    // boxes overlap in x and z: swept along y) and a scatter, laid out.
+    for (family, count) in [(Family::Deal, 40), (Family::Stack, 40), (Family::Scatter, 40), (Family::Thick, 20)] {
+        let items = family.generate(count, 7);
+        let out = layout(items.clone(), &Config::with_mode(Mode::Seed)).unwrap();
+        let poses: Vec<Pose3> = out.poses().collect();
+        let b = messypile::check::boxes(&items, &poses);
+        for margin in [0.0, 1e-3] {
+            let got = messypile::check::overlapping_pairs(&b, margin);
+            assert_eq!(got, brute_force_pairs(&b, margin), "{family:?} {count}, margin {margin}");
+        }
+    }
+}
