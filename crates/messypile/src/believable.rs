@@ -1260,11 +1260,37 @@ impl RowKind {
 /// the same face pair within this distance, metres.
 const MATCH_DISTANCE_M: f64 = 0.01;
 
+/// An item whose last solved round moved its slopes by less than this
+/// (dimensionless; 0.06°, [`WALK_FLAT_OPTIMUM_SLOPE`]) has come to rest:
+/// a contact row it lost between rounds gets a closed contact row as its
+/// stand-in in the warm start, not a bound (`map_active`). Measured
+/// (`examples/probe`, exchanges summed over `Family::generate(N, 1..)`),
+/// without the stand-in → with it at 1e-4, 1e-3 (this) and 1e-2: stacks
+/// of 52 (12 seeds) 332 → 202, 202, 202, of 200 (4) 64 → 19, 19, 19, of
+/// 1 000 (2) 181 → 141; mixed piles of 200 (3) 40 262 → 40 262, 27 348,
+/// 27 348 (6.29 → 3.57 s); thick 52 (6) 12 782 → 11 514 at 1e-3; deals of
+/// 200 (4) 2 757 → 2 757, 2 757, 2 843 (for every item: 3 356, since a
+/// deal's round 0 moves its cards far, and what held them before is no
+/// longer what holds them); deals, fans and mixed piles of 52, fans of
+/// 200, within 1 %. A stack of 3 000 gains nothing (521 → 587): its warm
+/// starts fail on bases that are not block-triangular.
+pub const STILL_SLOPE: f64 = WALK_FLAT_OPTIMUM_SLOPE;
+
+/// A contact row whose gap at the current poses is at most this is closed
+/// (metres: the base length, [`crate::tolerance::LINEAR_SLOP_M`]).
+pub const CLOSED_GAP_M: f64 = crate::tolerance::LINEAR_SLOP_M;
+
 /// The rows of this round that stand for the previous round's active rows
 /// (same item, same kind and faces, nearest point within [`MATCH_DISTANCE_M`];
-/// else the item's nearest free row within it; else one of its free bound
-/// rows), or `None` when any cannot be found.
-fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[usize]) -> Option<Vec<usize>> {
+/// else the item's nearest free row within it; else, for an item that had
+/// come to rest (`still`, [`STILL_SLOPE`]), a closed contact row of it;
+/// else one of its free bound rows), or `None` when any cannot be found.
+fn map_active(
+    prev: &[RowKind],
+    prev_up: &[usize],
+    (rows, kinds, still): (&[PileRow], &[RowKind], &[bool]),
+    start: &[usize],
+) -> Option<Vec<usize>> {
     let mut out = Vec::with_capacity(prev.len());
     let mut taken = vec![false; kinds.len()];
     for (k, &up) in prev.iter().zip(prev_up) {
@@ -1325,6 +1351,37 @@ fn map_active(prev: &[RowKind], prev_up: &[usize], kinds: &[RowKind], start: &[u
         // 0–3: a fan lost a row after round 0 and its rounds 1–3 started
         // cold, 7 279 exchanges in one of them, where the stand-in left 92;
         // thick piles 16.7 → 12.9 s with it alone.)
+        // Lost from an item that had come to rest (its last step's slopes
+        // below `STILL_SLOPE`): a contact row of it that is closed here
+        // stands in, the nearest to a lost pair row's point (else the most
+        // nearly closed), so the warm point stays where the item rests (a
+        // bound pins a slope at its trust region: a 3 000-card stack's
+        // card 26 tilted by 0.1 with the 2 974 cards above it, and the walk
+        // back ran out of its budget).
+        let closed = |id: usize| !taken[id] && !matches!(kinds[id], RowKind::Bound(_)) && -rows[id].rhs <= CLOSED_GAP_M;
+        let nearest = |score: &dyn Fn(usize) -> f64, keep: &dyn Fn(usize) -> bool| {
+            (lo..hi).filter(|&id| closed(id) && keep(id)).fold(None, |best: Option<usize>, id| match best {
+                Some(b) if score(b) <= score(id) => Some(b),
+                _ => Some(id),
+            })
+        };
+        let found = found.or_else(|| {
+            if !still.get(up).copied().unwrap_or(false) {
+                return None;
+            }
+            let gap = |id: usize| -rows[id].rhs;
+            let to_pair = match *k {
+                RowKind::Pair { point: v, .. } => nearest(
+                    &|id| match kinds[id] {
+                        RowKind::Pair { point, .. } => (point - v).length_squared(),
+                        _ => f64::INFINITY,
+                    },
+                    &|id| matches!(kinds[id], RowKind::Pair { .. }),
+                ),
+                _ => None,
+            };
+            to_pair.or_else(|| nearest(&gap, &|_| true))
+        });
         let found = found.or_else(|| {
             [0usize, 2, 4, 1, 3]
                 .into_iter()
@@ -1944,13 +2001,14 @@ fn solve_warm(
     th: &[Theta],
     rows: &[PileRow],
     kinds: &[RowKind],
-    (prev_active, prev_up): (&[RowKind], &[usize]),
+    (prev_active, prev_up, still): (&[RowKind], &[usize], &[bool]),
     config: &Config,
     cold: &mut ColdStart,
 ) -> Round {
     // Each item's rows start with its 4 table rows and 5 bounds, then its pairs.
     let start = row_starts(items.len(), rows);
-    let warm = if prev_active.is_empty() { None } else { map_active(prev_active, prev_up, kinds, &start) };
+    let warm =
+        if prev_active.is_empty() { None } else { map_active(prev_active, prev_up, (rows, kinds, still), &start) };
     solve_round(items, th, rows, warm.as_deref(), config.lp_work_per_row, cold)
 }
 
@@ -2212,6 +2270,8 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
     // the others flat on the table, as from scratch.
     let reused = start.map_or(0, |s| s.shared_prefix(items));
     let mut prev_active: Vec<RowKind> = Vec::new();
+    // Which items the last solved round left nearly still (`map_active`).
+    let mut still: Vec<bool> = Vec::new();
     let mut prev_up: Vec<usize> = Vec::new();
     if let Some(s) = start.filter(|_| reused > 0) {
         th[..reused].copy_from_slice(&s.th[..reused]);
@@ -2296,8 +2356,9 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             }
             NextRows::Current => set_bounds(&mut rows, &kinds, &trust),
         }
-        let round = solve_warm(items, &th, &rows, &kinds, (&prev_active, &prev_up), config, &mut cold);
+        let round = solve_warm(items, &th, &rows, &kinds, (&prev_active, &prev_up, &still), config, &mut cold);
         prev_active = round.forces.iter().map(|&(id, _)| kinds[id]).collect();
+        still = round.delta.iter().map(|d| d[0].abs().max(d[1].abs()) < STILL_SLOPE).collect();
         prev_up = round.forces.iter().map(|&(id, _)| rows[id].up).collect();
         report.iterations = iter + 1;
         report.pivots += round.pivots;
@@ -2400,8 +2461,15 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         if !accept && !vertical && !last && involved.is_empty() {
             cand_rows_vertical = false;
             build_rows(items, &unrestored, &trust, vertical, features, &mut cand_rows, &mut cand_kinds);
-            let fix =
-                solve_warm(items, &unrestored, &cand_rows, &cand_kinds, (&prev_active, &prev_up), config, &mut cold);
+            let fix = solve_warm(
+                items,
+                &unrestored,
+                &cand_rows,
+                &cand_kinds,
+                (&prev_active, &prev_up, &still),
+                config,
+                &mut cold,
+            );
             report.pivots += fix.pivots;
             let mut corrected = stepped(&unrestored, &fix.delta);
             restore(items, &mut corrected, config.spatial_index);

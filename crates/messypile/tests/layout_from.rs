@@ -149,7 +149,12 @@ fn a_card_dropped_on_a_stack_walks_no_longer_than_a_cold_start_would() {
     // start, so its warm walk was unbounded: 187 exchanges (a stack of
     // 1 000: 2 569), where a layout of the 201 cards from scratch takes 33
     // in all. The state now carries the measure (`PileState`), the walk is
-    // abandoned for the cold start at it: 52 (1 000: 105).
+    // abandoned for the cold start at it: 52 (1 000: 105). Since session
+    // 26 (a closed contact row stands in for a lost one: `STILL_SLOPE`)
+    // the 201 cards from scratch take 6 exchanges, the drop 22: one of
+    // its walk and 21 of the primal exchanges after it, which no budget
+    // bounds. So the bound is the budget's own: twice the cold start, and
+    // the exchanges a walk may always take.
     let items = Family::Stack.generate(200, 1);
     let base = layout(items.clone(), &believable()).unwrap();
     let p = items[100].pose;
@@ -159,7 +164,8 @@ fn a_card_dropped_on_a_stack_walks_no_longer_than_a_cold_start_would() {
     let out = layout_from(&base, more.clone(), &believable()).unwrap();
     let r = out.report.clone().unwrap();
     assert_eq!(r.reused, 200, "{r:?}");
-    assert!(r.pivots <= 2 * scratch.pivots, "from the state {r:?}, from scratch {scratch:?}");
+    let bound = 2 * scratch.pivots + messypile::believable::WALK_MIN_PIVOTS;
+    assert!(r.pivots <= bound, "from the state {r:?}, from scratch {scratch:?}");
     let poses: Vec<Pose3> = out.poses().collect();
     let m = measure(&more, &poses);
     assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
