@@ -1273,7 +1273,11 @@ const MATCH_DISTANCE_M: f64 = 0.01;
 /// deal's round 0 moves its cards far, and what held them before is no
 /// longer what holds them); deals, fans and mixed piles of 52, fans of
 /// 200, within 1 %. A stack of 3 000 gains nothing (521 → 587): its warm
-/// starts fail on bases that are not block-triangular.
+/// starts fail on bases that are not block-triangular. Over the report's
+/// piles (`messypile report` seeds; a scratch harness): mixed 200 (34
+/// piles) 309 417 → 283 570 exchanges, 967 → 848 rounds; deals of 200
+/// (34) 32 780 → 32 629; thick 52 (42) 91 498 → 91 668; mixed 100 (42)
+/// 84 978 → 84 677; fans of 200 (12) the same.
 pub const STILL_SLOPE: f64 = WALK_FLAT_OPTIMUM_SLOPE;
 
 /// A contact row whose gap at the current poses is at most this is closed
@@ -3264,6 +3268,20 @@ pub const REST_ALONE_ROUNDS: u32 = 32;
 /// rounds' trust region ([`CLOSING_TRUST_REGION`]); where that LP has no
 /// solution, the item goes back to where it started, with the pile's rows
 /// and forces.
+///
+/// Not kept (session 26): bringing to rest the same way, on rows
+/// linearised as vertical gaps (side contacts' too, so every force is
+/// vertical and friction alone must take what the fixed 2D pose took), the
+/// items that nothing later touches and whose own vertical-gap LP leans on
+/// a slope bound (the report's thick piles of 52: a die whose only support
+/// is a side contact across an axis of y 0.46, a tile held by a thrust of
+/// 10 times its weight along one). Out with those reported past friction
+/// held, thick 52 9 → 10, thick 100 41 → 40: such a die's candidates rose
+/// where its contact slid down the steep face (the linearisation of a
+/// vertical gap there is poor), and a re-based die tipping toward its next
+/// face crept by 0.6 in slope a round for a few micrometres of height. With
+/// the 2D pose fixed, an item resting on one line contact with its centre
+/// of mass off the line has no pose at rest nearby; the layout lists it.
 fn rest_alone(
     items: &[Item],
     th: &mut [Theta],
