@@ -937,7 +937,11 @@ pub fn solve_pile_with(
         // every other family, whose cold starts take thousands: a deal of
         // 1 000, 103 256 and 33 230; deals of 200, 42 316 and 36 178; fans
         // of 200, 79 887 and 78 296 (BENCHMARKS.md, session 14).
-        let (order, lu, x) = active_point(c, &perturbed, w, n, true)?;
+        // Its rows that are closed here, three per item, where every item
+        // has them (`closed_basis`): a vertex within rounding of the current
+        // point, so no walk.
+        let closed = closed_basis(&perturbed, w, n);
+        let (order, lu, x) = active_point(c, &perturbed, closed.as_deref().unwrap_or(w), n, true)?;
         // A point the other rows (nearly) accept is a warm start as it is:
         // the active set of a nearby LP puts it within rounding of
         // feasible. A far-off one means the rows changed (a trust region
@@ -1442,6 +1446,85 @@ fn active_point(
         }
     }
 }
+
+/// A row of the pile LP is closed at the current point (`x = 0`, the
+/// increments' origin) when its slack there, `−rhs`, is at most this
+/// (metres: the base length, [`crate::tolerance::LINEAR_SLOP_M`]).
+/// Measured with [`closed_basis`] (`examples/probe`, exchanges summed over
+/// `Family::generate(N, 1..)`), 1e-6, 1e-5 and 1e-4: deals of 52 (12
+/// seeds) 1 262, 1 262, 2 337; thick 52 (6) 11 514, 11 514, 12 538; every
+/// other family measured the same at each.
+pub const CLOSED_SLACK_M: f64 = crate::tolerance::LINEAR_SLOP_M;
+
+/// The warm start's basis made of rows closed at the current point
+/// ([`CLOSED_SLACK_M`]), block-triangular: each item of the warm set `w`
+/// (the first `w.len() / 3` items) keeps its rows of `w` that are closed,
+/// in order, while they stay independent, and takes its other closed rows,
+/// tightest first, until it has three; `None` where some item has not
+/// three independent closed rows (the warm set is used as it is). The
+/// vertex such a basis makes lies within the rows' slack of the current
+/// point, which is feasible, so a walk back, where one is needed at all,
+/// is short; and it keeps the previous optimum's supports wherever they
+/// still touch. The warm set as
+/// it is (the previous optimum's basis on the new rows) can make a vertex
+/// far from the current point where its rows are nearly dependent: a
+/// 3 000-card stack's round 1 put card 280 at a slope of 0.085 about its
+/// left edge, 5 mm into the card below, and the walk back ran out of its
+/// budget (a cold start followed, each round). Measured (`examples/probe
+/// stack N 1 0`, exchanges, without → with): N = 1 000 68 → 32, 3 000
+/// 587 → 139, 10 000 1 590 → 506; stacks of 52 (12 seeds) 202 → 201, of
+/// 1 000 (2) 141 → 66; deals, fans, mixed and thick piles of 52 and 200
+/// the same (some item of theirs lacks three closed rows, so the warm set
+/// stands).
+fn closed_basis(rows: &[PileRow], w: &[usize], n: usize) -> Option<Vec<usize>> {
+    let k = w.len() / 3;
+    if w.len() % 3 != 0 || k > n || w.iter().any(|&id| rows[id].up >= k) {
+        return None;
+    }
+    let closed = |id: usize| rows[id].rhs >= -CLOSED_SLACK_M;
+    let mut own_w: Vec<Vec<usize>> = vec![Vec::new(); k];
+    for &id in w {
+        own_w[rows[id].up].push(id);
+    }
+    let mut own: Vec<Vec<usize>> = vec![Vec::new(); k];
+    for (id, r) in rows.iter().enumerate() {
+        if r.up < k && closed(id) && !own_w[r.up].contains(&id) {
+            own[r.up].push(id);
+        }
+    }
+    let mut out = Vec::with_capacity(w.len());
+    for j in 0..k {
+        own[j].sort_by(|&a, &b| rows[b].rhs.total_cmp(&rows[a].rhs).then(a.cmp(&b)));
+        let mut chosen: Vec<[f64; 3]> = Vec::with_capacity(3);
+        for &id in own_w[j].iter().filter(|&&id| closed(id)).chain(&own[j]) {
+            if chosen.len() == 3 {
+                break;
+            }
+            let g = rows[id].g_up;
+            let independent = match chosen.len() {
+                0 => g.iter().any(|v| *v != 0.0),
+                1 => {
+                    let a = chosen[0];
+                    let x = [a[1] * g[2] - a[2] * g[1], a[2] * g[0] - a[0] * g[2], a[0] * g[1] - a[1] * g[0]];
+                    dot3(x, x) > INDEPENDENT_SIN2 * dot3(a, a) * dot3(g, g)
+                }
+                _ => invert3([chosen[0], chosen[1], g]).is_some(),
+            };
+            if independent {
+                chosen.push(g);
+                out.push(id);
+            }
+        }
+        if chosen.len() < 3 {
+            return None;
+        }
+    }
+    Some(out)
+}
+
+/// Two rows' gradients are independent in [`closed_basis`] when the sine
+/// of their angle exceeds 1e-9 (this is its square).
+const INDEPENDENT_SIN2: f64 = 1e-18;
 
 /// Rounds of basis repair in [`factor_repaired`] (a replacement row can
 /// itself be dependent on the others; each round replaces what is left).
