@@ -1450,7 +1450,7 @@ fn active_point(
 /// A row of the pile LP is closed at the current point (`x = 0`, the
 /// increments' origin) when its slack there, `−rhs`, is at most this
 /// (metres: the base length, [`crate::tolerance::LINEAR_SLOP_M`]).
-/// Measured with [`closed_basis`] (`examples/probe`, exchanges summed over
+/// Measured with `closed_basis` (`examples/probe`, exchanges summed over
 /// `Family::generate(N, 1..)`), 1e-6, 1e-5 and 1e-4: deals of 52 (12
 /// seeds) 1 262, 1 262, 2 337; thick 52 (6) 11 514, 11 514, 12 538; every
 /// other family measured the same at each.
