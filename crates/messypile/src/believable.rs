@@ -2807,8 +2807,14 @@ pub const POLISH_START_STEP: f64 = 1e-4;
 
 /// A pile whose thin items all have slopes below this (dimensionless) is
 /// not polished: the gradients of the two linearisations differ by slope ×
-/// size, here < 1e-10 m per unit of step.
-pub const POLISH_MIN_SLOPE: f64 = 1e-9;
+/// size, here < 1e-8 m per unit of step. Until session 26 it was 1e-9, and
+/// a stack of 10 000 cards, whose slopes after its plane phase are
+/// rounding up to 2.9e-9 (3 m of cards), ran a polish round more (3 rounds,
+/// 506 exchanges, 2.4–2.9 s; now 2 rounds, 500, 2.2 s). Deals, fans,
+/// scatters, stacks and mixed piles of 52 (12 seeds), thick 52 (4), deals
+/// of 200 (3), stacks and scatters of 200 (4) and 1 000 (2), fans of 100
+/// (4): the same bits.
+pub const POLISH_MIN_SLOPE: f64 = 1e-7;
 
 /// The polish starts with every slope's trust region at most this (rad):
 /// a vertical-force equilibrium is a small correction of the frictionless
