@@ -482,29 +482,38 @@ pub fn measure(items: &[Item], poses: &[Pose3]) -> Measures {
     // Drop: only boxes whose footprint bounds overlap and that reach below
     // the falling box's top can stop it, and one whose top lies `gap`
     // below the falling box's bottom stops it no sooner than `gap` (so it
-    // cannot lower a drop already at most that: the minimum is the same,
-    // and a stack of cards, every one over every other, is not quadratic
-    // in `drop_onto`; `settle_down` in `believable` prunes alike).
+    // cannot lower a drop already at most that: the minimum is the same).
+    // So each box scans the columns under it from the tops that can reach
+    // it down, and a column ends at the first top farther below than the
+    // drop found so far (`spatial::Columns`): a stack of cards, every one
+    // over every other, is not quadratic (a sweep along x, until session
+    // 26, met every pair: 2.1 G instructions for a stack of 10 000, and
+    // `settle_down` in `believable` prunes alike).
     let bounds: Vec<(Vec3, Vec3)> = b.iter().map(Obb::aabb).collect();
-    let mut order: Vec<usize> = (0..b.len()).collect();
-    order.sort_by(|&i, &j| bounds[i].0.x.total_cmp(&bounds[j].0.x).then(i.cmp(&j)));
-    for (k, &i) in order.iter().enumerate() {
-        for &j in &order[k + 1..] {
-            if bounds[j].0.x > bounds[i].1.x {
-                break;
+    let tallest = bounds.iter().fold(0.0f64, |m, (lo, hi)| m.max(hi.y - lo.y));
+    let columns = crate::spatial::Columns::new(&bounds);
+    for u in 0..b.len() {
+        let mut du = per[u].drop;
+        if !(du > 0.0) {
+            continue;
+        }
+        let (lo_u, hi_u) = bounds[u];
+        // A box whose bottom lies below u's top has its top below u's top
+        // plus the tallest box's height.
+        columns.down_from(&(lo_u.xz(), hi_u.xz()), hi_u.y + tallest, |v, top| {
+            if lo_u.y - top >= du {
+                return false;
             }
-            if bounds[j].0.z > bounds[i].1.z || bounds[i].0.z > bounds[j].1.z {
-                continue;
-            }
-            for (u, v) in [(i, j), (j, i)] {
-                let (du, gap) = (per[u].drop, bounds[u].0.y - bounds[v].1.y);
-                if du > 0.0 && bounds[v].0.y < bounds[u].1.y && gap < du {
-                    if let Some(t) = drop_onto(&b[u], &b[v]) {
-                        per[u].drop = per[u].drop.min(t);
-                    }
+            let (lo_v, hi_v) = bounds[v];
+            let touch = lo_v.x <= hi_u.x && lo_u.x <= hi_v.x && lo_v.z <= hi_u.z && lo_u.z <= hi_v.z;
+            if v != u && touch && lo_v.y < hi_u.y {
+                if let Some(t) = drop_onto(&b[u], &b[v]) {
+                    du = du.min(t);
                 }
             }
-        }
+            du > 0.0
+        });
+        per[u].drop = du;
     }
     for it in &per {
         m.below_table = m.below_table.max(it.below_table);

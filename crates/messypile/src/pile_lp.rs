@@ -937,25 +937,32 @@ pub fn solve_pile_with(
         // every other family, whose cold starts take thousands: a deal of
         // 1 000, 103 256 and 33 230; deals of 200, 42 316 and 36 178; fans
         // of 200, 79 887 and 78 296 (BENCHMARKS.md, session 14).
-        // Its rows that are closed here, three per item, where every item
-        // has them (`closed_basis`): a vertex within rounding of the current
-        // point, so no walk.
-        let closed = closed_basis(&perturbed, w, n);
-        let (order, lu, x) = active_point(c, &perturbed, closed.as_deref().unwrap_or(w), n, true)?;
         // A point the other rows (nearly) accept is a warm start as it is:
         // the active set of a nearby LP puts it within rounding of
         // feasible. A far-off one means the rows changed (a trust region
         // shrank, the linearisation moved): relaxing them to it would throw
-        // away real constraints, so the dual simplex walks back to a
-        // feasible point from this basis first (a few exchanges where the
+        // away real constraints. Then the rows closed here, three per item,
+        // where every item has them (`closed_basis`): a vertex within their
+        // slack of the current point. Else the dual simplex walks back to a
+        // feasible point from the first basis (a few exchanges where the
         // cold start takes hundreds).
         let worst = |x: &[f64]| perturbed.iter().map(|r| r.rhs - row_dot(r, x)).fold(0.0f64, f64::max);
-        if !x.iter().all(|v| v.is_finite()) {
-            return None;
+        let near = |(order, lu, x): (Vec<usize>, Option<LuBase>, Vec<f64>)| {
+            (x.iter().all(|v| v.is_finite()) && worst(&x) <= WARM_START_TOL_M).then_some((order, lu, x))
+        };
+        let first = match active_point(c, &perturbed, w, n, true) {
+            Some((_, _, x)) if !x.iter().all(|v| v.is_finite()) => return None,
+            Some(start) if worst(&start.2) <= WARM_START_TOL_M => return Some(start),
+            other => other,
+        };
+        // (Also where the first basis is singular on the new rows: a
+        // 10 000-card stack's round 1.)
+        if let Some(closed) = closed_basis(&perturbed, w, n) {
+            if let Some(start) = active_point(c, &perturbed, &closed, n, true).and_then(near) {
+                return Some(start);
+            }
         }
-        if worst(&x) <= WARM_START_TOL_M {
-            return Some((order, lu, x));
-        }
+        let (order, lu, x) = first?;
         // A walk back longer than a cold start would take is abandoned
         // for it (RESTORE_PIVOTS_PER_ITEM, or the caller's measure of the
         // cold start, `budget.walk`); its exchanges count either way.
@@ -1457,7 +1464,8 @@ fn active_point(
 pub const CLOSED_SLACK_M: f64 = crate::tolerance::LINEAR_SLOP_M;
 
 /// The warm start's basis made of rows closed at the current point
-/// ([`CLOSED_SLACK_M`]), block-triangular: each item of the warm set `w`
+/// ([`CLOSED_SLACK_M`]), where the warm set's own point is not feasible
+/// (or the set is singular on the new rows), block-triangular: each item of the warm set `w`
 /// (the first `w.len() / 3` items) keeps its rows of `w` that are closed,
 /// in order, while they stay independent, and takes its other closed rows,
 /// tightest first, until it has three; `None` where some item has not
@@ -1474,8 +1482,10 @@ pub const CLOSED_SLACK_M: f64 = crate::tolerance::LINEAR_SLOP_M;
 /// stack N 1 0`, exchanges, without → with): N = 1 000 68 → 32, 3 000
 /// 587 → 139, 10 000 1 590 → 506; stacks of 52 (12 seeds) 202 → 201, of
 /// 1 000 (2) 141 → 66; deals, fans, mixed and thick piles of 52 and 200
-/// the same (some item of theirs lacks three closed rows, so the warm set
-/// stands).
+/// the same exchanges. Taken in place of every warm set, not only one
+/// whose point is infeasible, it moved the corpus's deal of 7 by 4e-12 and
+/// doubled a thick pile of 1 000's exchanges (seed 1: 33 490 → 66 902, the
+/// same poses; its LPs end at their budgets).
 fn closed_basis(rows: &[PileRow], w: &[usize], n: usize) -> Option<Vec<usize>> {
     let k = w.len() / 3;
     if w.len() % 3 != 0 || k > n || w.iter().any(|&id| rows[id].up >= k) {

@@ -335,6 +335,75 @@ impl GrowingGrid {
     }
 }
 
+/// A grid over the table plane whose cells list their items by the height
+/// of their tops, highest first, for the query "the items under these
+/// bounds, from this height down, until told to stop" ([`Columns::down_from`]).
+/// It serves the check's drop ([`crate::check::measure`]): a box falling
+/// straight down stops no sooner than the gap to a box's top, so the scan
+/// of a cell ends at the first top farther below than the drop found so
+/// far. In a stack every box shares the cells of every other, and a sweep
+/// over the table plane met every pair; here a card meets the one it
+/// rests on next. Cells as large as the largest extent in the table plane
+/// (each item in at most 2 × 2 cells), a sorted array of cells (no
+/// hashing).
+#[derive(Clone, Debug)]
+pub struct Columns {
+    cell: f64,
+    keys: Vec<(i64, i64)>,
+    /// Cell `k`'s entries are `entries[start[k]..start[k + 1]]`: (top, item),
+    /// highest top first (ties by index).
+    start: Vec<usize>,
+    entries: Vec<(f64, usize)>,
+}
+
+impl Columns {
+    /// The columns of `bounds` (items in index order).
+    #[must_use]
+    pub fn new(bounds: &[Bounds3]) -> Self {
+        let cell = largest_extent(bounds.iter().map(|(lo, hi)| (lo.xz(), hi.xz())));
+        let mut all: Vec<((i64, i64), f64, usize)> = Vec::with_capacity(4 * bounds.len());
+        for (i, (lo, hi)) in bounds.iter().enumerate() {
+            let ((x0, z0), (x1, z1)) = cell_span(cell, &(lo.xz(), hi.xz()));
+            for cx in x0..=x1 {
+                for cz in z0..=z1 {
+                    all.push(((cx, cz), hi.y, i));
+                }
+            }
+        }
+        all.sort_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)).then(a.2.cmp(&b.2)));
+        let mut g = Self { cell, keys: Vec::new(), start: Vec::new(), entries: Vec::with_capacity(all.len()) };
+        for (k, &(key, top, i)) in all.iter().enumerate() {
+            if k == 0 || all[k - 1].0 != key {
+                g.keys.push(key);
+                g.start.push(k);
+            }
+            g.entries.push((top, i));
+        }
+        g.start.push(all.len());
+        g
+    }
+
+    /// Calls `f(i, top)` for the items that share a cell with `b` (in the
+    /// table plane) and whose tops are at most `top`, cell by cell, each
+    /// cell from its highest such top down, until `f` returns false for
+    /// that cell. An item in several of those cells may come more than once.
+    pub fn down_from(&self, b: &Bounds2, top: f64, mut f: impl FnMut(usize, f64) -> bool) {
+        let ((x0, z0), (x1, z1)) = cell_span(self.cell, b);
+        for cx in x0..=x1 {
+            for cz in z0..=z1 {
+                let Ok(k) = self.keys.binary_search(&(cx, cz)) else { continue };
+                let cell = &self.entries[self.start[k]..self.start[k + 1]];
+                let from = cell.partition_point(|&(t, _)| t > top);
+                for &(t, i) in &cell[from..] {
+                    if !f(i, t) {
+                        break;
+                    }
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -394,6 +463,32 @@ mod tests {
         g.near_column(&bounds[99], &mut out);
         out.sort_unstable();
         assert_eq!(out, (0..99).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn columns_scan_a_stack_from_the_top_down_and_stop() {
+        // A stack of 50 flat boxes 0.01 high and one box beside it that
+        // only touches the stack's bounds at x = 1.
+        let mut bounds: Vec<Bounds3> =
+            (0..50).map(|k| b3((0.0, 0.01 * f64::from(k), 0.0), (1.0, 0.01 * f64::from(k + 1), 1.0))).collect();
+        bounds.push(b3((1.0, 0.0, 0.0), (2.0, 0.3, 1.0)));
+        let g = Columns::new(&bounds);
+        let mut seen = Vec::new();
+        g.down_from(&(Vec2::new(0.2, 0.2), Vec2::new(0.8, 0.8)), 0.255, |i, top| {
+            seen.push((i, top));
+            seen.len() < 3
+        });
+        assert_eq!(seen.iter().map(|&(i, _)| i).collect::<Vec<_>>(), vec![24, 23, 22], "tops 0.25, 0.24, 0.23 first");
+        // Every item under the bounds, each at its top, highest first.
+        let mut all = Vec::new();
+        g.down_from(&(Vec2::new(0.5, 0.5), Vec2::new(1.0, 0.6)), f64::INFINITY, |i, top| {
+            assert_eq!(top, bounds[i].1.y);
+            all.push(i);
+            true
+        });
+        all.sort_unstable();
+        all.dedup();
+        assert_eq!(all, (0..51).collect::<Vec<_>>(), "the stack and the box that touches it");
     }
 
     #[test]

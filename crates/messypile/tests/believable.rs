@@ -226,8 +226,9 @@ fn corpus_hash_is_stable() {
 
 const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // Session 26: a warm start of rows closed at the current point
-// (`pile_lp::closed_basis`): the deal of 7 only, its poses within 4.0e-12
-// of before, 4 exchanges where it took 2 (was 0x95e9_a7b2_f6eb_456c).
+// (`pile_lp::closed_basis`) moved the deal of 7 only, its poses within
+// 4.0e-12 of before (0xfc2b_cabe_03d8_0f3c); taken only where the previous
+// basis's point is not feasible, it leaves the corpus as it was.
 // Session 25: side contacts' rows at their contact manifold's vertices
 // (`manifold`), then a band of 0.25 mm and uncovered pieces narrower than
 // 0.4 mm dropped (`MIN_PIECE_WIDTH_M`): the stacks of 7 and 20, the fan of
@@ -264,7 +265,7 @@ const SEED_CORPUS_HASH: u64 = 0x5e70_07ce_2d74_4598;
 // (`pile_lp::DenseInverse`): the same optima, other rounding (was
 // 0xb048_9149_74a3_2ab8; session 7: the exact lift and the closing rounds
 // changed the thick piles only, was 0x2dee_c2cd_5b24_dbe7).
-const BELIEVABLE_CORPUS_HASH: u64 = 0xfc2b_cabe_03d8_0f3c;
+const BELIEVABLE_CORPUS_HASH: u64 = 0x95e9_a7b2_f6eb_456c;
 
 /// A 100-card deal (family `deal`, seed 7). The first LP round used to stop
 /// at its first dense refactorisation (after 3N + 32 = 332 exchanges the
