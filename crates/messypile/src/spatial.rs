@@ -416,6 +416,15 @@ mod tests {
         (Vec3::new(lo.0, lo.1, lo.2), Vec3::new(hi.0, hi.1, hi.2))
     }
 
+    /// A grid for `bounds` that the first `count` of them have joined.
+    fn joined(bounds: &[Bounds3], count: usize) -> GrowingGrid {
+        let mut g = GrowingGrid::new(bounds);
+        for (i, bi) in bounds.iter().enumerate().take(count) {
+            g.insert(i, bi);
+        }
+        g
+    }
+
     #[test]
     fn growing_grid_returns_each_joined_neighbour_once() {
         // Cells 1 wide on every axis; item 0 spans eight cells, item 1
@@ -427,10 +436,7 @@ mod tests {
             b3((9.0, 9.0, 9.0), (10.0, 10.0, 10.0)),
             b3((0.0, 0.0, 0.0), (0.9, 0.9, 0.9)),
         ];
-        let mut g = GrowingGrid::new(&bounds);
-        for (i, bi) in bounds.iter().enumerate().take(3) {
-            g.insert(i, bi);
-        }
+        let mut g = joined(&bounds, 3);
         let mut out = Vec::new();
         g.near(&bounds[3], &mut out);
         out.sort_unstable();
@@ -451,10 +457,7 @@ mod tests {
         // column query meets every one.
         let bounds: Vec<Bounds3> =
             (0..100).map(|k| b3((0.0, 0.01 * f64::from(k), 0.0), (1.0, 0.01 * f64::from(k + 1), 1.0))).collect();
-        let mut g = GrowingGrid::new(&bounds);
-        for (i, bi) in bounds.iter().enumerate().take(99) {
-            g.insert(i, bi);
-        }
+        let mut g = joined(&bounds, 99);
         let mut out = Vec::new();
         g.near(&bounds[99], &mut out);
         out.sort_unstable();
