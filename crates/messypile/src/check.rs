@@ -303,6 +303,14 @@ pub fn overlapping_pairs(boxes: &[Obb], margin: f64) -> Vec<(usize, usize)> {
     pairs
 }
 
+/// The check's drop pass sweeps the x axis while at most this many pairs
+/// per box overlap along it, and scans columns by top height past that
+/// (`measure`). Instructions of `examples/probe F N 1 0`'s check
+/// (callgrind): a deal of 52 4.7 M by the sweep, 12.1 M
+/// by the columns; a stack of 3 000 (about 1 500 pairs per box) 312.7 M
+/// and 79.1 M.
+pub const SWEEP_PAIRS_PER_BOX: u64 = 64;
+
 /// How many pairs `i < j` of `0..n` have intervals `[lo, hi]` that overlap
 /// or touch: all pairs less those where one interval ends before the other
 /// starts, counted by bisection over the sorted ends, O(n log n).
@@ -483,37 +491,52 @@ pub fn measure(items: &[Item], poses: &[Pose3]) -> Measures {
     // the falling box's top can stop it, and one whose top lies `gap`
     // below the falling box's bottom stops it no sooner than `gap` (so it
     // cannot lower a drop already at most that: the minimum is the same).
-    // So each box scans the columns under it from the tops that can reach
-    // it down, and a column ends at the first top farther below than the
-    // drop found so far (`spatial::Columns`): a stack of cards, every one
-    // over every other, is not quadratic (a sweep along x, until session
-    // 26, met every pair: 2.1 G instructions for a stack of 10 000, and
-    // `settle_down` in `believable` prunes alike).
     let bounds: Vec<(Vec3, Vec3)> = b.iter().map(Obb::aabb).collect();
-    let tallest = bounds.iter().fold(0.0f64, |m, (lo, hi)| m.max(hi.y - lo.y));
-    let columns = crate::spatial::Columns::new(&bounds);
-    for u in 0..b.len() {
-        let mut du = per[u].drop;
-        if !(du > 0.0) {
-            continue;
+    let lower = |u: usize, v: usize, per: &mut [ItemMeasures]| {
+        let (du, gap) = (per[u].drop, bounds[u].0.y - bounds[v].1.y);
+        if du > 0.0 && bounds[v].0.y < bounds[u].1.y && gap < du {
+            if let Some(t) = drop_onto(&b[u], &b[v]) {
+                per[u].drop = du.min(t);
+            }
         }
-        let (lo_u, hi_u) = bounds[u];
-        // A box whose bottom lies below u's top has its top below u's top
-        // plus the tallest box's height.
-        columns.down_from(&(lo_u.xz(), hi_u.xz()), hi_u.y + tallest, |v, top| {
-            if lo_u.y - top >= du {
-                return false;
-            }
-            let (lo_v, hi_v) = bounds[v];
-            let touch = lo_v.x <= hi_u.x && lo_u.x <= hi_v.x && lo_v.z <= hi_u.z && lo_u.z <= hi_v.z;
-            if v != u && touch && lo_v.y < hi_u.y {
-                if let Some(t) = drop_onto(&b[u], &b[v]) {
-                    du = du.min(t);
+    };
+    let x_pairs = overlaps_on_axis(b.len(), |i| bounds[i].0.x, |i| bounds[i].1.x);
+    if x_pairs <= SWEEP_PAIRS_PER_BOX * b.len() as u64 {
+        // Few boxes overlap along x (a deal, a scatter): a sweep along it.
+        crate::spatial::sweep_axis(
+            b.len(),
+            |i| bounds[i].0.x,
+            |i| bounds[i].1.x,
+            |i, j| {
+                if bounds[j].0.z <= bounds[i].1.z && bounds[i].0.z <= bounds[j].1.z {
+                    lower(i, j, &mut per);
+                    lower(j, i, &mut per);
                 }
-            }
-            du > 0.0
-        });
-        per[u].drop = du;
+            },
+        );
+    } else {
+        // Many (a stack: every one over every other; the sweep met all
+        // N²/2 pairs, 2.1 G instructions at 10 000 until session 26): each
+        // box scans the columns under it by top height, from the tops that
+        // can reach it down, and a column ends at the first top farther
+        // below than the drop found so far (`spatial::Columns`).
+        let tallest = bounds.iter().fold(0.0f64, |m, (lo, hi)| m.max(hi.y - lo.y));
+        let columns = crate::spatial::Columns::new(&bounds);
+        for u in 0..b.len() {
+            let (lo_u, hi_u) = bounds[u];
+            // A box whose bottom lies below u's top has its top below u's
+            // top plus the tallest box's height.
+            columns.down_from(&(lo_u.xz(), hi_u.xz()), hi_u.y + tallest, |v, top| {
+                if !(lo_u.y - top < per[u].drop) {
+                    return false;
+                }
+                let (lo_v, hi_v) = bounds[v];
+                if v != u && lo_v.x <= hi_u.x && lo_u.x <= hi_v.x && lo_v.z <= hi_u.z && lo_u.z <= hi_v.z {
+                    lower(u, v, &mut per);
+                }
+                per[u].drop > 0.0
+            });
+        }
     }
     for it in &per {
         m.below_table = m.below_table.max(it.below_table);

@@ -289,6 +289,17 @@ impl<'a> TriBase<'a> {
     /// substitution starts there. A release near the top of a tall pile
     /// then costs what lies above it, not the whole pile.
     fn solve_from(&self, r: &[f64], first: usize) -> Vec<f64> {
+        self.solve_with(first, |p| r[p])
+    }
+
+    /// `B₀⁻¹ e_p`, without the unit vector (the same arithmetic as
+    /// [`Self::solve_from`] on it).
+    fn solve_unit(&self, p: usize) -> Vec<f64> {
+        self.solve_with(p / 3, |q| if q == p { 1.0 } else { 0.0 })
+    }
+
+    /// [`Self::solve_from`] with `r` read through `r_at`.
+    fn solve_with(&self, first: usize, r_at: impl Fn(usize) -> f64) -> Vec<f64> {
         let n = self.inv.len();
         let mut y = vec![0.0; 3 * n];
         for j in first..n {
@@ -296,7 +307,7 @@ impl<'a> TriBase<'a> {
             for k in 0..3 {
                 let p = 3 * j + k;
                 let row = &self.rows[self.w0[p]];
-                let mut v = r[p];
+                let mut v = r_at(p);
                 if let Some(d) = row.down {
                     v -= dot3(row.g_down, [y[3 * d], y[3 * d + 1], y[3 * d + 2]]);
                 }
@@ -502,8 +513,17 @@ impl LuBase {
     }
 
     fn solve(&self, b: &[f64]) -> Vec<f64> {
+        self.solve_permuted(self.perm.iter().map(|&p| b[p]).collect())
+    }
+
+    /// `B⁻¹ e_p`, without the unit vector.
+    fn solve_unit(&self, p: usize) -> Vec<f64> {
+        self.solve_permuted(self.perm.iter().map(|&q| if q == p { 1.0 } else { 0.0 }).collect())
+    }
+
+    /// The solve from `y = P b`.
+    fn solve_permuted(&self, mut y: Vec<f64>) -> Vec<f64> {
         let n = self.n;
-        let mut y: Vec<f64> = self.perm.iter().map(|&p| b[p]).collect();
         for r in 0..n {
             let mut s = y[r];
             for &(c, l) in &self.lower[r] {
@@ -571,14 +591,9 @@ impl Base<'_> {
 
     /// `B₀⁻¹ e_p`.
     fn solve_unit(&self, p: usize) -> Vec<f64> {
-        let unit = || {
-            let mut e = vec![0.0; self.n3()];
-            e[p] = 1.0;
-            e
-        };
         match self {
-            Self::Tri(t) => t.solve_from(&unit(), p / 3),
-            Self::Lu(d) => d.solve(&unit()),
+            Self::Tri(t) => t.solve_unit(p),
+            Self::Lu(d) => d.solve_unit(p),
             Self::Dense(d) => d.column(p).to_vec(),
         }
     }

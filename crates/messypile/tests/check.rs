@@ -290,6 +290,45 @@ fn measured_drops_are_the_least_over_every_other_box() {
     let cards: Vec<Item> = (0..30).map(|k| card(&format!("c{k}"))).collect();
     let lifted: Vec<Pose3> = (0..30).map(|k| at(0.0, 0.001 * k as f64 + 0.0005, 0.0)).collect();
     scenes.push((cards, lifted));
+    // Past `SWEEP_PAIRS_PER_BOX` pairs per box along x the drop pass scans
+    // columns by top height instead (`spatial::Columns`): a stack of 300
+    // laid out, and one of 200 lifted apart with a few cards tilted.
+    let items = Family::Stack.generate(300, 4);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Seed)).unwrap();
+    scenes.push((items, out.poses().collect()));
+    let cards: Vec<Item> = (0..200).map(|k| card(&format!("t{k}"))).collect();
+    let lifted: Vec<Pose3> = (0..200)
+        .map(|k| {
+            let p = at(0.001 * (k % 7) as f64, 0.001 * k as f64 + 0.0005, 0.0);
+            if k % 13 == 0 {
+                Pose3::new(p.position, Quat::from_up_to(Vec3::new(0.0, 1.0, 0.02)).unwrap())
+            } else {
+                p
+            }
+        })
+        .collect();
+    scenes.push((cards, lifted));
+    // And a column of 200 tiles tilted at random over 4 m, where a box's
+    // bounds can reach higher than what it puts under the one above (a
+    // mutation that ends a column's scan at half the drop found fails
+    // here, not on the stacks).
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let tiles: Vec<Item> =
+        (0..200).map(|k| Item::new(&format!("r{k}"), Pose2::default(), Box3::from_size(0.04, 0.006, 0.03))).collect();
+    let tossed: Vec<Pose3> = (0..200)
+        .map(|_| {
+            let up = Vec3::new(next() - 0.5, 1.0, next() - 0.5);
+            let p = Vec3::new(0.03 * (next() - 0.5), 4.0 * next() + 0.02, 0.03 * (next() - 0.5));
+            Pose3::new(p, Quat::from_up_to(up).unwrap())
+        })
+        .collect();
+    scenes.push((tiles, tossed));
     let mut floating = 0;
     for (items, poses) in &scenes {
         let m = measure(items, poses);
@@ -299,7 +338,7 @@ fn measured_drops_are_the_least_over_every_other_box() {
         }
         floating += m.floating;
     }
-    assert!(floating >= 29, "the scenes float only {floating} items");
+    assert!(floating >= 29 + 100, "the scenes float only {floating} items");
 }
 
 fn random_box() -> impl Strategy<Value = (Item, Pose3)> {
