@@ -320,7 +320,7 @@ fn measured_drops_are_the_least_over_every_other_box() {
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
     let tiles: Vec<Item> =
-        (0..200).map(|k| Item::new(&format!("r{k}"), Pose2::default(), Box3::from_size(0.04, 0.006, 0.03))).collect();
+        (0..200).map(|k| Item::new(format!("r{k}"), Pose2::default(), Box3::from_size(0.04, 0.006, 0.03))).collect();
     let tossed: Vec<Pose3> = (0..200)
         .map(|_| {
             let up = Vec3::new(next() - 0.5, 1.0, next() - 0.5);
