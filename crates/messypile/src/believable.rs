@@ -1280,10 +1280,6 @@ const MATCH_DISTANCE_M: f64 = 0.01;
 /// 84 978 → 84 677; fans of 200 (12) the same.
 pub const STILL_SLOPE: f64 = WALK_FLAT_OPTIMUM_SLOPE;
 
-/// A contact row whose gap at the current poses is at most this is closed
-/// (metres: the base length, [`crate::tolerance::LINEAR_SLOP_M`]).
-pub const CLOSED_GAP_M: f64 = crate::tolerance::LINEAR_SLOP_M;
-
 /// The rows of this round that stand for the previous round's active rows
 /// (same item, same kind and faces, nearest point within [`MATCH_DISTANCE_M`];
 /// else the item's nearest free row within it; else, for an item that had
@@ -1362,7 +1358,9 @@ fn map_active(
         // bound pins a slope at its trust region: a 3 000-card stack's
         // card 26 tilted by 0.1 with the 2 974 cards above it, and the walk
         // back ran out of its budget).
-        let closed = |id: usize| !taken[id] && !matches!(kinds[id], RowKind::Bound(_)) && -rows[id].rhs <= CLOSED_GAP_M;
+        let closed = |id: usize| {
+            !taken[id] && !matches!(kinds[id], RowKind::Bound(_)) && -rows[id].rhs <= crate::pile_lp::CLOSED_SLACK_M
+        };
         let nearest = |score: &dyn Fn(usize) -> f64, keep: &dyn Fn(usize) -> bool| {
             (lo..hi).filter(|&id| closed(id) && keep(id)).fold(None, |best: Option<usize>, id| match best {
                 Some(b) if score(b) <= score(id) => Some(b),
