@@ -1324,8 +1324,20 @@ fn map_active(
                 // taken. Both within the distance, in one pass. The LP
                 // checks the warm point and walks back to feasibility from
                 // it if it must (measured: a 200-card deal 7 075 → 5 300
-                // exchanges, thick 52 2 691 → 2 145).
+                // exchanges, thick 52 2 691 → 2 145). For an item at rest
+                // (`still`), neither one taken: two of its rows near one
+                // new row made a warm set with a row twice, singular,
+                // repaired at a cost (a stack of 3 000 cards, its start
+                // refined by `pile_lp`: 1.06 G of its 2.74 G instructions in
+                // that warm start). For the others as before: the repair
+                // then picks the row the basis lacks. (Measured, the
+                // report's thick piles of 200, 34 piles, out with the
+                // reported held: 80 as before; no row taken twice for any
+                // item, 129; the nearest untaken exact row first, then a
+                // taken one, then any, 89, the stack still repaired;
+                // this, 98, and 1 623 → 1 595 out in all.)
                 let mut exact: Option<(usize, f64)> = None;
+                let mut exact_free: Option<(usize, f64)> = None;
                 let mut near: Option<(usize, f64)> = None;
                 for id in lo..hi {
                     if let RowKind::Pair { below: b, point: p, faces: f } = kinds[id] {
@@ -1336,12 +1348,19 @@ fn map_active(
                         if b == below && f == faces && exact.is_none_or(|(_, bd)| d < bd) {
                             exact = Some((id, d));
                         }
+                        if b == below && f == faces && !taken[id] && exact_free.is_none_or(|(_, bd)| d < bd) {
+                            exact_free = Some((id, d));
+                        }
                         if !taken[id] && near.is_none_or(|(_, bd)| d < bd) {
                             near = Some((id, d));
                         }
                     }
                 }
-                exact.or(near).map(|(id, _)| id)
+                if still.get(up).copied().unwrap_or(false) {
+                    exact_free.or(near).map(|(id, _)| id)
+                } else {
+                    exact.or(near).map(|(id, _)| id)
+                }
             }
         };
         // Lost (the pair no longer overlaps, the point moved away): one of

@@ -989,6 +989,19 @@ pub fn solve_pile_with(
     });
     let mut dense = None;
     let started_cold = warm.is_none();
+    let cold = cold.filter(|v| v.len() == n);
+    // A block-triangular warm start is made better as a cold one is, on the
+    // piles whose cold start foresees loads (`refine_start`).
+    let warm = match warm {
+        Some((w, None, x)) if cold.is_some() => match TriBase::from_active(&perturbed, &w, n) {
+            Some((tri, _)) => {
+                let (tri, x) = refine_start(c, &perturbed, &own_rows(n, &perturbed), (tri, x));
+                Some((tri.w0, None, x))
+            }
+            None => Some((w, None, x)),
+        },
+        other => other,
+    };
     let (mut x, w0) = match warm {
         Some((w, lu, x)) => {
             for r in perturbed.iter_mut() {
@@ -1001,7 +1014,7 @@ pub fn solve_pile_with(
             (x, w)
         }
         None => {
-            let (tri, x) = cold_start(cold.filter(|v| v.len() == n).unwrap_or(c), &perturbed)?;
+            let (tri, x) = cold_start(c, cold.unwrap_or(c), cold.is_some(), &perturbed)?;
             (x, tri.w0)
         }
     };
@@ -1779,15 +1792,41 @@ fn restore_feasibility(
     None
 }
 
-/// The cold start: each item on its own rows with the items below fixed.
-fn cold_start<'a>(c: &[[f64; 3]], rows: &'a [PileRow]) -> Result<(TriBase<'a>, Vec<f64>), PileLpError> {
-    let n = c.len();
+/// The cold start: each item on its own rows with the items below fixed,
+/// for the objective `start` (`c`, or one that foresees the loads), then,
+/// with `refine`, [`refine_start`].
+fn cold_start<'a>(
+    c: &[[f64; 3]],
+    start: &[[f64; 3]],
+    refine: bool,
+    rows: &'a [PileRow],
+) -> Result<(TriBase<'a>, Vec<f64>), PileLpError> {
+    let own = own_rows(c.len(), rows);
+    let first = bottom_up(rows, &own, &|j| start[j])?;
+    Ok(if refine { refine_start(c, rows, &own, first) } else { first })
+}
+
+/// Each item's rows (those whose upper item it is), by item.
+fn own_rows(n: usize, rows: &[PileRow]) -> Vec<Vec<usize>> {
     let mut own: Vec<Vec<usize>> = vec![Vec::new(); n];
     for (id, r) in rows.iter().enumerate() {
         if r.up < n {
             own[r.up].push(id);
         }
     }
+    own
+}
+
+/// One pass from the bottom up: each item at the optimum of its own
+/// three-variable LP for the objective `obj(j)`, the items below it where
+/// this pass put them. Every row then holds (each row is its upper item's),
+/// and the start matrix is block-triangular.
+fn bottom_up<'a>(
+    rows: &'a [PileRow],
+    own: &[Vec<usize>],
+    obj: &dyn Fn(usize) -> [f64; 3],
+) -> Result<(TriBase<'a>, Vec<f64>), PileLpError> {
+    let n = own.len();
     let mut x = vec![0.0; 3 * n];
     let mut w0 = vec![0usize; 3 * n];
     let mut inv = Vec::with_capacity(n);
@@ -1802,7 +1841,7 @@ fn cold_start<'a>(c: &[[f64; 3]], rows: &'a [PileRow]) -> Result<(TriBase<'a>, V
             }
             buf.push((r.g_up, q));
         }
-        let s = solve_lp3(c[j], &buf).map_err(|_| PileLpError::Start(j))?;
+        let s = solve_lp3(obj(j), &buf).map_err(|_| PileLpError::Start(j))?;
         x[3 * j..3 * j + 3].copy_from_slice(&s.x);
         let g: [[f64; 3]; 3] = core::array::from_fn(|k| rows[own[j][s.basis[k]]].g_up);
         inv.push(invert3(g).ok_or(PileLpError::Start(j))?);
@@ -1818,6 +1857,75 @@ fn cold_start<'a>(c: &[[f64; 3]], rows: &'a [PileRow]) -> Result<(TriBase<'a>, V
     }
     Ok((TriBase { rows, w0, inv, below_of }, x))
 }
+
+/// A block-triangular start made better, while it gets better: each item
+/// again at the optimum of its own LP ([`bottom_up`]), now for its own
+/// weight and the forces the items above rest on it with in the start
+/// before (its multipliers, handed down from the top: `c̃ⱼ = cⱼ − Σ g_down
+/// max(λ, 0)` over the rows that rest on `j`; a pull is no load). An item
+/// the start leaves with a negative multiplier would tip under that load;
+/// in the simplex each tip is an exchange, and in a tall pile each
+/// exchange moves everything above (a stack of 10 000 cards: 409 of them
+/// in its first LP, each O(N); the loads [`crate::mass::load_centers`]
+/// foresees stop at 64 items above). A pass costs O(rows): block
+/// Gauss–Seidel on the pile's triangular structure. Every pass is a start
+/// (feasible, block-triangular); one is kept only while both its negative
+/// multipliers and its objective (up to rounding) decrease: fewer negative
+/// multipliers alone is no closer start where loads tip items (a pass on
+/// loads that overhang puts them at their slope bounds). Measured
+/// (`examples/probe`, exchanges over all rounds, seeds 1–6 at 52, 1–2 at
+/// 200), refined on every pile: deals of 52 587 → 1 248 exchanges (the
+/// negatives alone), 861 (the objective alone), 815 (both); fans of 52
+/// 1 910 → 3 409, 1 876, 1 876. So it runs only where the start foresees
+/// loads (`solve_pile_with`'s `cold`, components of 64 items or more) and
+/// on a warm start there: stacks of 200 5 → 0, of 1 000 (seed 1) 32 → 0,
+/// of 3 000 139 → 0, of 10 000 500 → 0; deals, fans, mixed and thick
+/// piles of 200 keep the exchanges they took (2 008, 2 147, 16 350, 21 614).
+fn refine_start<'a>(
+    c: &[[f64; 3]],
+    rows: &'a [PileRow],
+    own: &[Vec<usize>],
+    mut best: (TriBase<'a>, Vec<f64>),
+) -> (TriBase<'a>, Vec<f64>) {
+    let n = c.len();
+    let cvec: Vec<f64> = c.iter().flatten().copied().collect();
+    let wmax = c.iter().map(|v| v[2].abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let negatives = |lam: &[f64]| lam.iter().filter(|&&l| l < -FORCE_EPS * wmax).count();
+    let objective = |x: &[f64]| x.iter().zip(&cvec).map(|(a, b)| a * b).sum::<f64>();
+    let mut lam = best.0.solve_t(&cvec);
+    let (mut fewest, mut obj) = (negatives(&lam), objective(&best.1));
+    // Objectives this close are the same height (every item within the
+    // feasibility tolerance): a flat stack's passes differ by rounding.
+    let same = FEASIBILITY_TOL_M * c.iter().map(|v| v[2].abs()).sum::<f64>();
+    for _ in 0..REFINE_PASSES {
+        if fewest == 0 {
+            break;
+        }
+        let loaded: Vec<[f64; 3]> = (0..n)
+            .map(|j| {
+                let mut v = c[j];
+                for &p in &best.0.below_of[j] {
+                    let g = rows[best.0.w0[p]].g_down;
+                    for k in 0..3 {
+                        v[k] -= g[k] * lam[p].max(0.0);
+                    }
+                }
+                v
+            })
+            .collect();
+        let Ok(next) = bottom_up(rows, own, &|j| loaded[j]) else { break };
+        let next_lam = next.0.solve_t(&cvec);
+        let (k, o) = (negatives(&next_lam), objective(&next.1));
+        if k >= fewest || o > obj + same {
+            break;
+        }
+        (best, lam, fewest, obj) = (next, next_lam, k, o);
+    }
+    best
+}
+
+/// Passes of [`refine_start`] at most (each O(rows)).
+const REFINE_PASSES: usize = 8;
 
 #[cfg(test)]
 mod tests {
@@ -1860,6 +1968,73 @@ mod tests {
             }
         }
         (xs.iter().map(|&x0| [x0, 0.0, 1.0]).collect(), rows)
+    }
+
+    /// A tower of `k` unit "cards" (width 1 in x and z, thickness 0.01),
+    /// each offset from the one below by `step(j)`: objective and rows as
+    /// [`staircase`]'s (every card's corners over the table, the overlap's
+    /// corners over the card below, slope bounds ±1).
+    fn tower(k: usize, step: impl Fn(usize) -> [f64; 2]) -> (Vec<[f64; 3]>, Vec<PileRow>) {
+        let (t, w) = (0.01, 0.5);
+        let mut at = vec![[0.0, 0.0]; k];
+        for j in 1..k {
+            let d = step(j);
+            at[j] = [at[j - 1][0] + d[0], at[j - 1][1] + d[1]];
+        }
+        let mut rows = Vec::new();
+        for (j, &[x0, z0]) in at.iter().enumerate() {
+            let corners = [[x0 - w, z0 - w], [x0 + w, z0 - w], [x0 + w, z0 + w], [x0 - w, z0 + w]];
+            rows.extend(table_rows(j, &corners));
+            if j > 0 {
+                let [x1, z1] = at[j - 1];
+                let (xl, xh) = ((x0 - w).max(x1 - w), (x0 + w).min(x1 + w));
+                let (zl, zh) = ((z0 - w).max(z1 - w), (z0 + w).min(z1 + w));
+                for &(px, pz) in &[(xl, zl), (xh, zl), (xh, zh), (xl, zh)] {
+                    rows.push(PileRow {
+                        up: j,
+                        down: Some(j - 1),
+                        g_up: [px, pz, 1.0],
+                        g_down: [-px, -pz, -1.0],
+                        rhs: t,
+                    });
+                }
+            }
+            for g in [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]] {
+                rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs: -1.0 });
+            }
+        }
+        (at.iter().map(|&[x0, z0]| [x0, z0, 1.0]).collect(), rows)
+    }
+
+    #[test]
+    fn a_tall_towers_refined_cold_start_rests_every_card_under_its_load() {
+        // A zigzag tower of 80 cards: each card's own centre lies inside
+        // the triangle of supports its own LP picks, but the loads of the
+        // cards above shift its effective centre out of it, so the start
+        // for each card's own weight leaves multipliers negative (a tip
+        // each, and each tip an exchange that moves every card above).
+        // Handed down from the top, the loads pick the right supports.
+        let (c, rows) = tower(80, |j| [if j % 2 == 1 { 0.2 } else { -0.2 }, if j % 4 < 2 { 0.15 } else { -0.15 }]);
+        let cvec: Vec<f64> = c.iter().flatten().copied().collect();
+        let negatives = |tri: &TriBase<'_>| tri.solve_t(&cvec).iter().filter(|&&l| l < -FORCE_EPS).count();
+        let (plain, _) = cold_start(&c, &c, false, &rows).unwrap();
+        let (refined, x) = cold_start(&c, &c, true, &rows).unwrap();
+        let before = negatives(&plain);
+        assert!(before > 5, "the plain start is not wrong enough to test: {before} negative multipliers");
+        let after = negatives(&refined);
+        assert_eq!(after, 0, "from {before}");
+        // A start: every row holds.
+        for r in &rows {
+            assert!(row_dot(r, &x) >= r.rhs - 1e-12, "{r:?}");
+        }
+        // The LP from it is optimal at once, at the plain start's optimum.
+        let budget = Budget::new(10_000, u64::MAX);
+        let from_plain = solve_pile_with(&c, &rows, None, budget, None).unwrap();
+        let from_refined = solve_pile_with(&c, &rows, None, budget, Some(&c)).unwrap();
+        assert!(from_plain.optimal && from_refined.optimal);
+        assert!(from_plain.pivots >= 5 && from_refined.pivots == 0, "{} {}", from_plain.pivots, from_refined.pivots);
+        let energy = |s: &PileSolution| -> f64 { s.x.iter().zip(&c).map(|(x, c)| dot3(*x, *c)).sum() };
+        assert!((energy(&from_plain) - energy(&from_refined)).abs() < 1e-9);
     }
 
     #[test]
@@ -1932,7 +2107,7 @@ mod tests {
         // factorised afresh. A row already in the set makes the matrix
         // singular: refused, nothing changed.
         let (c, rows) = staircase(1.0);
-        let (tri, _) = cold_start(&c, &rows).unwrap();
+        let (tri, _) = cold_start(&c, &c, false, &rows).unwrap();
         let mut set = tri.w0.clone();
         let base = Base::Tri(tri);
         let cvec: Vec<f64> = c.iter().flatten().copied().collect();

@@ -312,6 +312,29 @@ fn offset_stack_of_500_cards_never_pivots_on_a_parallel_row() {
     assert_eq!(v.unbalanced, 0, "out of equilibrium");
 }
 
+/// A squared stack of 1 000 cards (`Family::Stack.generate(1000, 1)`)
+/// took 32 exchanges (session 26): its cold start foresaw the loads of
+/// only 64 cards above each (`believable::START_LOADS`), so cards deep in
+/// it rested on supports the weight above tipped them off, and each tip
+/// moved every card above (a stack of 10 000: 500 exchanges, O(N) each;
+/// its warm start's set also named a row twice where two of a card's rows
+/// met one new row, singular, and repaired at a cost). The start is now
+/// refined by the loads the start's own multipliers hand down
+/// (`pile_lp`, `refine_start`): no exchange at all.
+#[test]
+fn a_tall_stack_needs_no_exchange_once_its_start_hands_the_loads_down() {
+    let items = Family::Stack.generate(1000, 1);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let r = out.report.clone().unwrap();
+    assert!(r.optimal && r.converged, "{r:?}");
+    assert_eq!(r.pivots, 0, "{r:?}");
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{m:?}");
+    let e = equilibrium(&items, &poses, EquilibriumParams::default());
+    assert!(e.not_in_equilibrium.is_empty(), "{:?}", e.not_in_equilibrium);
+}
+
 /// Found by `fuzz/layout_items` (crash-8fd987af): a 0.1 mm item dropped on a
 /// sliver of a 4 mm tile's corner got no support rows (its overlap was below
 /// an area threshold) and the lift along its normal left 6.4 µm.
