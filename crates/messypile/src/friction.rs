@@ -195,6 +195,12 @@ pub fn certify(items: &[Item], poses: &[Pose3], preferred: &[Vec<ContactForce>],
             })
             .collect();
         let own = ctx.free_contacts(i, &[i], &reported);
+        if let Some(forces) = ctx.lp_forces_balance(i, &own, &chosen, mu, lp_of(i)) {
+            for (&k, f) in own.iter().zip(forces) {
+                chosen[k] = f;
+            }
+            continue;
+        }
         pref.resize(own.len(), (Vec3::ZERO, Vec3::ZERO));
         // On the table alone, what it hands down is nothing: no preference.
         let on_table = own.iter().all(|&k| cs[k].a.is_none());
@@ -263,6 +269,97 @@ fn rests_on_the_table_alone(supports: &[usize], loaded_by: &[usize], cs: &[Conta
     let ring = || c.points.iter().zip(c.points.iter().cycle().skip(1));
     let side = |want: Orientation| ring().all(|(p, q)| orient2d(p.xz(), q.xz(), o) != want);
     side(Orientation::Clockwise) || side(Orientation::CounterClockwise)
+}
+
+/// `cos(π/8)`: the inradius of the friction pyramid's octagon, per unit
+/// of μ ([`PYRAMID_SIDES`]).
+const INSCRIBED_COSINE: f64 = 0.923_879_532_511_286_7;
+
+/// How far outside its contact region (a barycentric weight, so a fraction
+/// of the region's size) a pile LP force may act and still be moved onto
+/// the region's corners: rounding only (the LP's contact points lie on
+/// the regions' corners and edges up to it, or ~1 µm off them, which the
+/// residual test then rejects).
+pub const REGION_SLACK: f64 = 1e-9;
+
+/// Non-negative weights on the corners of a contact region (`corners`, in
+/// hull order about its normal; `t1`, `t2` its tangents) that put `q`'s
+/// projection at their weighted mean: one triangle of a fan from the first
+/// corner, a segment's two ends, a single point's 1. `None` when `q` lies
+/// outside the region by more than [`REGION_SLACK`].
+fn region_weights(corners: &[Vec3], (t1, t2): (Vec3, Vec3), q: Vec3) -> Option<Vec<f64>> {
+    let at = |p: Vec3| ((p - q).dot(t1), (p - q).dot(t2));
+    let mut w = vec![0.0; corners.len()];
+    match corners.len() {
+        0 => return None,
+        1 => w[0] = 1.0,
+        2 => {
+            let ((ax, ay), (bx, by)) = (at(corners[0]), at(corners[1]));
+            let (dx, dy) = (bx - ax, by - ay);
+            let len2 = dx * dx + dy * dy;
+            if !(len2 > 0.0) {
+                return None;
+            }
+            // q = a + s (b − a), s from the projection; q must be on it.
+            let s = -(ax * dx + ay * dy) / len2;
+            let off = (ax + s * dx) * (ax + s * dx) + (ay + s * dy) * (ay + s * dy);
+            if !(-REGION_SLACK..=1.0 + REGION_SLACK).contains(&s) || off > REGION_SLACK * REGION_SLACK * len2 {
+                return None;
+            }
+            let s = s.clamp(0.0, 1.0);
+            (w[0], w[1]) = (1.0 - s, s);
+        }
+        n => {
+            let (ax, ay) = at(corners[0]);
+            let found = (1..n - 1).find_map(|m| {
+                let ((bx, by), (cx, cy)) = (at(corners[m]), at(corners[m + 1]));
+                // Barycentric weights of the origin (q) in triangle a b c.
+                let det = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
+                if det == 0.0 {
+                    return None;
+                }
+                let wb = ((-ax) * (cy - ay) - (cx - ax) * (-ay)) / det;
+                let wc = ((bx - ax) * (-ay) - (-ax) * (by - ay)) / det;
+                let wa = 1.0 - wb - wc;
+                (wa >= -REGION_SLACK && wb >= -REGION_SLACK && wc >= -REGION_SLACK).then_some((m, wa, wb, wc))
+            });
+            let (m, wa, wb, wc) = found?;
+            let (wa, wb, wc) = (wa.max(0.0), wb.max(0.0), wc.max(0.0));
+            let sum = wa + wb + wc;
+            (w[0], w[m], w[m + 1]) = (wa / sum, wb / sum, wc / sum);
+        }
+    }
+    Some(w)
+}
+
+/// Solves the 6 × 6 system `m y = b` (Gaussian elimination, partial
+/// pivoting); `None` when a pivot is below 1e-12 of the largest entry.
+fn solve6(mut m: [[f64; 6]; 6], mut b: [f64; 6]) -> Option<[f64; 6]> {
+    let scale = m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+    if !(scale > 0.0) {
+        return None;
+    }
+    for k in 0..6 {
+        let p = (k..6).fold(k, |best, r| if m[r][k].abs() > m[best][k].abs() { r } else { best });
+        if !(m[p][k].abs() > 1e-12 * scale) {
+            return None;
+        }
+        m.swap(k, p);
+        b.swap(k, p);
+        for r in k + 1..6 {
+            let f = m[r][k] / m[k][k];
+            for c in k..6 {
+                m[r][c] -= f * m[k][c];
+            }
+            b[r] -= f * b[k];
+        }
+    }
+    let mut y = [0.0; 6];
+    for k in (0..6).rev() {
+        let s: f64 = (k + 1..6).map(|c| m[k][c] * y[c]).sum();
+        y[k] = (b[k] - s) / m[k][k];
+    }
+    Some(y)
 }
 
 /// A force and a torque as the six balance rows take them: the force in
@@ -335,6 +432,152 @@ impl Pile<'_> {
         free
     }
 
+    /// What the free contacts of item `x` must provide: its weight's
+    /// balance less the forces of its other contacts (a force and its
+    /// torque about the item's centre).
+    fn target(&self, x: usize, free: &[usize], chosen: &[Vec<Vec3>]) -> (Vec3, Vec3) {
+        let center = self.boxes[x].center;
+        let (mut f, mut m) = (Vec3::new(0.0, self.items[x].mass, 0.0), Vec3::ZERO);
+        for &k in self.supports[x].iter().chain(&self.loaded_by[x]) {
+            if free.contains(&k) {
+                continue;
+            }
+            let sign = if self.contacts[k].b == x { 1.0 } else { -1.0 };
+            for (&p, &force) in self.points[k].iter().zip(&chosen[k]) {
+                let g = force * sign;
+                f = f - g;
+                m = m - (p - center).cross(g);
+            }
+        }
+        (f, m)
+    }
+
+    /// The pile LP's own forces on item `i` (`lp`), moved onto the corners
+    /// of the exact contact regions they act in and corrected to balance
+    /// the item, if that can be done inside the cones: each force inside
+    /// its contact's friction pyramid (within the pyramid's inscribed
+    /// cone, `μ cos(π/8)`) and at a point of its contact's region (its
+    /// barycentric weights on a triangle of the region's corners, each at
+    /// least −[`REGION_SLACK`]; a negative one counts as 0), then the least
+    /// correction that zeroes the item's residual (below), every corrected
+    /// force again inside its cone, the residual then at most
+    /// [`CERTIFIED_IMBALANCE`]. `None` otherwise, and where the item's free
+    /// contacts are not all its own supports (a reported item above pushes
+    /// on it): the balance LP then decides.
+    ///
+    /// Forces so found are ones the balance LP may choose (the same points,
+    /// inside the same pyramids, within the same residual), so an item
+    /// certified here is one the LP certifies; they are the pile LP's
+    /// forces up to the correction, where the LP's second objective picks
+    /// the balancing forces nearest those, so the loads handed down differ
+    /// by about the correction. It spares the LP on most items (callgrind,
+    /// `examples/probe F N 1 0`, the certificate's instructions: a stack
+    /// of 3 000 cards 559 M → 72 M, deal 52 16.2 M → 2.5 M, thick 52 34.6 M
+    /// → 11.5 M).
+    fn lp_forces_balance(
+        &self,
+        i: usize,
+        own: &[usize],
+        chosen: &[Vec<Vec3>],
+        mu: f64,
+        lp: &[ContactForce],
+    ) -> Option<Vec<Vec<Vec3>>> {
+        if lp.is_empty() || own.iter().any(|&k| self.contacts[k].b != i) {
+            return None;
+        }
+        let mut forces: Vec<Vec<Vec3>> = own.iter().map(|&k| vec![Vec3::ZERO; self.points[k].len()]).collect();
+        let inscribed = mu * INSCRIBED_COSINE;
+        for f in lp.iter().filter(|f| f.force != 0.0) {
+            if !(f.direction.y > 1e-9 && f.force > 0.0) {
+                return None;
+            }
+            // Its contact: the one support on the item it pushes from.
+            let mut on = own.iter().enumerate().filter(|(_, &k)| self.contacts[k].a == f.below);
+            let (s, &k) = on.next()?;
+            if on.next().is_some() {
+                return None;
+            }
+            let c = &self.contacts[k];
+            let force = f.direction * (f.force / f.direction.y);
+            let (t1, t2) = tangents(c.normal);
+            let fnormal = force.dot(c.normal);
+            let (u, v) = (force.dot(t1), force.dot(t2));
+            if fnormal < 0.0 || u * u + v * v > inscribed * inscribed * fnormal * fnormal {
+                return None;
+            }
+            let weights = region_weights(&self.points[k], (t1, t2), f.point)?;
+            for (slot, w) in forces[s].iter_mut().zip(weights) {
+                *slot += force * w;
+            }
+        }
+        let (target_f, target_m) = self.target(i, own, chosen);
+        let center = self.boxes[i].center;
+        let w = self.items[i].mass;
+        let sc = (1.0 / w, 1.0 / (w * self.items[i].bbox.size().length() * 0.5));
+        let residual = |forces: &[Vec<Vec3>]| {
+            let (mut df, mut dm) = (-target_f, -target_m);
+            for (&k, per_point) in own.iter().zip(forces) {
+                for (&p, &g) in self.points[k].iter().zip(per_point) {
+                    df += g;
+                    dm += (p - center).cross(g);
+                }
+            }
+            scaled(df, dm, sc)
+        };
+        let r = residual(&forces);
+        if r.iter().all(|v| v.abs() <= CERTIFIED_IMBALANCE) {
+            return Some(forces);
+        }
+        // The LP balanced the item at its linearised pose, with loads from
+        // above that were the LP's too; under a tall pile the difference
+        // is far above rounding in units of the item's own weight (a stack
+        // of 3 000 cards: 1e-7 to 1e-5). The least correction in the
+        // metric of the forces' own sizes (`δ = W Jᵀ (J W Jᵀ)⁻¹ (−r)`, W
+        // each point's |force|): a point without force gets none, and each
+        // force changes in proportion to itself, so it stays in its cone
+        // unless the LP's was at its edge (checked again).
+        let mut m = [[0.0f64; 6]; 6];
+        let column = |p: Vec3, axis: Vec3| scaled(axis, (p - center).cross(axis), sc);
+        let axes = [Vec3::X, Vec3::Y, Vec3::Z];
+        for (&k, per_point) in own.iter().zip(&forces) {
+            for (&p, &g) in self.points[k].iter().zip(per_point) {
+                let wt = g.length();
+                if wt == 0.0 {
+                    continue;
+                }
+                for &axis in &axes {
+                    let j = column(p, axis);
+                    for a in 0..6 {
+                        for b in 0..6 {
+                            m[a][b] += wt * j[a] * j[b];
+                        }
+                    }
+                }
+            }
+        }
+        let y = solve6(m, r.map(|v| -v))?;
+        for (&k, per_point) in own.iter().zip(&mut forces) {
+            for (&p, g) in self.points[k].iter().zip(per_point.iter_mut()) {
+                let wt = g.length();
+                if wt == 0.0 {
+                    continue;
+                }
+                let d: [f64; 3] = core::array::from_fn(|a| {
+                    let j = column(p, axes[a]);
+                    wt * (0..6).map(|b| j[b] * y[b]).sum::<f64>()
+                });
+                *g += Vec3::new(d[0], d[1], d[2]);
+                let c = &self.contacts[k];
+                let (t1, t2) = tangents(c.normal);
+                let (fnormal, u, v) = (g.dot(c.normal), g.dot(t1), g.dot(t2));
+                if !(fnormal > 0.0) || u * u + v * v > inscribed * inscribed * fnormal * fnormal {
+                    return None;
+                }
+            }
+        }
+        residual(&forces).iter().all(|v| v.abs() <= CERTIFIED_IMBALANCE).then_some(forces)
+    }
+
     /// Sets the forces of the contacts `free` from an LP's answer.
     fn apply(&self, free: &[usize], answer: Option<Balanced>, chosen: &mut [Vec<Vec3>]) {
         if let Some(answer) = answer {
@@ -365,27 +608,7 @@ impl Pile<'_> {
                 (1.0 / w, 1.0 / (w * self.items[x].bbox.size().length() * 0.5))
             })
             .collect();
-        // What each member's free contacts must provide: its weight's
-        // balance less the forces of its other contacts.
-        let target: Vec<(Vec3, Vec3)> = set
-            .iter()
-            .map(|&x| {
-                let center = self.boxes[x].center;
-                let (mut f, mut m) = (Vec3::new(0.0, self.items[x].mass, 0.0), Vec3::ZERO);
-                for &k in self.supports[x].iter().chain(&self.loaded_by[x]) {
-                    if free.contains(&k) {
-                        continue;
-                    }
-                    let sign = if self.contacts[k].b == x { 1.0 } else { -1.0 };
-                    for (&p, &force) in self.points[k].iter().zip(&chosen[k]) {
-                        let g = force * sign;
-                        f = f - g;
-                        m = m - (p - center).cross(g);
-                    }
-                }
-                (f, m)
-            })
-            .collect();
+        let target: Vec<(Vec3, Vec3)> = set.iter().map(|&x| self.target(x, free, chosen)).collect();
         let npoints: usize = free.iter().map(|&k| self.points[k].len()).sum();
         let ngen = PYRAMID_SIDES * npoints;
         // Preference rows only where a departure from the pile LP's force
@@ -592,6 +815,112 @@ mod tests {
         let c = certify(&items, &poses, &[], f64::INFINITY);
         assert!(!c.past_friction.contains(&1) && !c.unbalanced.contains(&1), "{c:?}");
         assert!(c.imbalance.iter().all(|v| !v.is_nan()), "{c:?}");
+    }
+
+    /// Item 1 of two flat cards (the second 1 cm along x, on the first)
+    /// balanced from the pile LP forces `lp` alone, as `certify` would try
+    /// it first; the forces found, if any.
+    fn top_card_from(lp: &dyn Fn(&[Vec3], f64) -> Vec<ContactForce>, mu: f64) -> Option<Vec<Vec<Vec3>>> {
+        let items = [item("a", poker_card_box()), item("b", poker_card_box())];
+        let poses = [tilted(Vec3::new(0.0, 0.00015, 0.0), 0.0), tilted(Vec3::new(0.01, 0.00045, 0.0), 0.0)];
+        let b = boxes(&items, &poses);
+        let cs = contacts(&b, CONTACT_TOLERANCE_M);
+        let mut supports: Vec<Vec<usize>> = vec![Vec::new(); 2];
+        let mut loaded_by: Vec<Vec<usize>> = vec![Vec::new(); 2];
+        for (k, c) in cs.iter().enumerate() {
+            supports[c.b].push(k);
+            if let Some(a) = c.a {
+                loaded_by[a].push(k);
+            }
+        }
+        let points: Vec<Vec<Vec3>> = cs.iter().map(|c| c.points.clone()).collect();
+        let ctx = Pile {
+            items: &items,
+            boxes: &b,
+            contacts: &cs,
+            points: &points,
+            supports: &supports,
+            loaded_by: &loaded_by,
+        };
+        let chosen: Vec<Vec<Vec3>> = points.iter().map(|p| vec![Vec3::ZERO; p.len()]).collect();
+        let own = ctx.free_contacts(1, &[1], &[false, false]);
+        assert_eq!(own.len(), 1, "the top card rests on the lower one only");
+        let found = ctx.lp_forces_balance(1, &own, &chosen, mu, &lp(&points[own[0]], items[1].mass))?;
+        // Whatever it returns balances the card: its weight up, no torque.
+        let center = b[1].center;
+        let (mut f, mut m) = (Vec3::ZERO, Vec3::ZERO);
+        for (&p, &g) in points[own[0]].iter().zip(&found[0]) {
+            f += g;
+            m += (p - center).cross(g);
+        }
+        let w = items[1].mass;
+        assert!((f - Vec3::new(0.0, w, 0.0)).length() <= 1e-8 * w, "{f:?}");
+        assert!(m.length() <= 1e-8 * w * items[1].bbox.size().length(), "{m:?}");
+        Some(found)
+    }
+
+    /// The LP's forces of an item of weight `w` resting on `corners`: a
+    /// quarter of `w × factor` at each corner, along `direction`.
+    fn quarters(corners: &[Vec3], w: f64, factor: f64, direction: Vec3) -> Vec<ContactForce> {
+        corners
+            .iter()
+            .map(|&p| ContactForce { below: Some(0), point: p, force: 0.25 * w * factor, direction })
+            .collect()
+    }
+
+    #[test]
+    fn the_pile_lps_own_forces_certify_a_card_on_a_card() {
+        // The LP's forces at the region's corners, exact.
+        assert!(top_card_from(&|c, w| quarters(c, w, 1.0, Vec3::Y), 0.5).is_some());
+        // 1 % off (the linearised pose's forces under a tall pile): the
+        // correction balances it, each force still inside its cone.
+        assert!(top_card_from(&|c, w| quarters(c, w, 1.01, Vec3::Y), 0.5).is_some());
+    }
+
+    #[test]
+    fn the_pile_lps_forces_outside_the_region_or_the_cone_leave_it_to_the_lp() {
+        // One force 1 mm outside the contact region.
+        let outside = |c: &[Vec3], w: f64| {
+            let mut f = quarters(c, w, 1.0, Vec3::Y);
+            let mid = c.iter().fold(Vec3::ZERO, |a, &p| a + p) * (1.0 / c.len() as f64);
+            f[0].point = f[0].point + (f[0].point - mid).try_normalize().unwrap() * 0.001;
+            f
+        };
+        assert!(top_card_from(&outside, 0.5).is_none());
+        // Forces leaning 30° (tan 30° = 0.58 > μ = 0.5).
+        let t = 30f64.to_radians();
+        let leaning = |c: &[Vec3], w: f64| quarters(c, w, 1.0, Vec3::new(libm::sin(t), libm::cos(t), 0.0));
+        assert!(top_card_from(&leaning, 0.5).is_none());
+        // A pull.
+        assert!(top_card_from(&|c, w| quarters(c, w, -1.0, Vec3::Y), 0.5).is_none());
+    }
+
+    #[test]
+    fn region_weights_of_named_points() {
+        let (t1, t2) = (Vec3::X, Vec3::Z);
+        let square =
+            [Vec3::new(0.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::new(1.0, 0.0, 1.0), Vec3::new(0.0, 0.0, 1.0)];
+        let mean = |w: &[f64], pts: &[Vec3]| pts.iter().zip(w).fold(Vec3::ZERO, |a, (&p, &x)| a + p * x);
+        for q in [Vec3::new(0.25, 0.0, 0.5), Vec3::new(0.75, 0.0, 0.25), Vec3::new(0.5, 0.0, 0.5)] {
+            let w = region_weights(&square, (t1, t2), q).unwrap();
+            assert!(w.iter().all(|&x| x >= 0.0) && (w.iter().sum::<f64>() - 1.0).abs() < 1e-15, "{w:?}");
+            assert!((mean(&w, &square) - q).length() < 1e-15, "{q:?}: {w:?}");
+        }
+        // A corner and an edge's midpoint are in; 1e-6 outside is out.
+        assert_eq!(region_weights(&square, (t1, t2), square[2]).unwrap()[2], 1.0);
+        assert!(region_weights(&square, (t1, t2), Vec3::new(1.0, 0.0, 0.5)).is_some());
+        assert!(region_weights(&square, (t1, t2), Vec3::new(1.0 + 1e-6, 0.0, 0.5)).is_none());
+        // Off the plane: its projection counts (the residual test judges
+        // the torque that costs).
+        assert!(region_weights(&square, (t1, t2), Vec3::new(0.5, 1e-3, 0.5)).is_some());
+        // A segment: on it, past its end, beside it.
+        let seg = [square[0], square[1]];
+        assert_eq!(region_weights(&seg, (t1, t2), Vec3::new(0.25, 0.0, 0.0)).unwrap(), vec![0.75, 0.25]);
+        assert!(region_weights(&seg, (t1, t2), Vec3::new(1.5, 0.0, 0.0)).is_none());
+        assert!(region_weights(&seg, (t1, t2), Vec3::new(0.5, 0.0, 1e-3)).is_none());
+        // A point: all of it there; nothing in no region.
+        assert_eq!(region_weights(&seg[..1], (t1, t2), Vec3::ZERO).unwrap(), vec![1.0]);
+        assert!(region_weights(&[], (t1, t2), Vec3::ZERO).is_none());
     }
 
     #[test]
