@@ -1940,47 +1940,13 @@ mod tests {
             .collect()
     }
 
-    /// Three unit-wide "cards" (1D in x, depth 1 in z, thickness 0.01)
-    /// stepped 0.6, each centre's height the objective: the objective and
-    /// rows (table corners, the overlap with the card below, slope bounds
-    /// `±slope` to keep the start LP bounded).
-    fn staircase(slope: f64) -> (Vec<[f64; 3]>, Vec<PileRow>) {
+    /// Unit "cards" (1 × 1 in x and z, thickness 0.01) centred at `at`, in
+    /// placement order, each centre's height the objective: the objective
+    /// and rows (every card's corners over the table, the overlap with the
+    /// card below's corners over it, slope bounds `±slope` to keep the
+    /// start LP bounded).
+    fn cards(at: &[[f64; 2]], slope: f64) -> (Vec<[f64; 3]>, Vec<PileRow>) {
         let (t, w) = (0.01, 0.5);
-        let xs = [0.0, 0.6, 1.2];
-        let mut rows = Vec::new();
-        for (j, &x0) in xs.iter().enumerate() {
-            let corners = [[x0 - w, -0.5], [x0 + w, -0.5], [x0 + w, 0.5], [x0 - w, 0.5]];
-            rows.extend(table_rows(j, &corners));
-            if j > 0 {
-                let (lo, hi) = (x0 - w, xs[j - 1] + w);
-                for &(px, pz) in &[(lo, -0.5), (hi, -0.5), (hi, 0.5), (lo, 0.5)] {
-                    rows.push(PileRow {
-                        up: j,
-                        down: Some(j - 1),
-                        g_up: [px, pz, 1.0],
-                        g_down: [-px, -pz, -1.0],
-                        rhs: t,
-                    });
-                }
-            }
-            for g in [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]] {
-                rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs: -slope });
-            }
-        }
-        (xs.iter().map(|&x0| [x0, 0.0, 1.0]).collect(), rows)
-    }
-
-    /// A tower of `k` unit "cards" (width 1 in x and z, thickness 0.01),
-    /// each offset from the one below by `step(j)`: objective and rows as
-    /// [`staircase`]'s (every card's corners over the table, the overlap's
-    /// corners over the card below, slope bounds ±1).
-    fn tower(k: usize, step: impl Fn(usize) -> [f64; 2]) -> (Vec<[f64; 3]>, Vec<PileRow>) {
-        let (t, w) = (0.01, 0.5);
-        let mut at = vec![[0.0, 0.0]; k];
-        for j in 1..k {
-            let d = step(j);
-            at[j] = [at[j - 1][0] + d[0], at[j - 1][1] + d[1]];
-        }
         let mut rows = Vec::new();
         for (j, &[x0, z0]) in at.iter().enumerate() {
             let corners = [[x0 - w, z0 - w], [x0 + w, z0 - w], [x0 + w, z0 + w], [x0 - w, z0 + w]];
@@ -2000,10 +1966,26 @@ mod tests {
                 }
             }
             for g in [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]] {
-                rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs: -1.0 });
+                rows.push(PileRow { up: j, down: None, g_up: g, g_down: [0.0; 3], rhs: -slope });
             }
         }
         (at.iter().map(|&[x0, z0]| [x0, z0, 1.0]).collect(), rows)
+    }
+
+    /// Three cards stepped 0.6 along x ([`cards`]).
+    fn staircase(slope: f64) -> (Vec<[f64; 3]>, Vec<PileRow>) {
+        cards(&[[0.0, 0.0], [0.6, 0.0], [1.2, 0.0]], slope)
+    }
+
+    /// A tower of `k` cards ([`cards`], slopes up to 1), each offset from
+    /// the one below by `step(j)`.
+    fn tower(k: usize, step: impl Fn(usize) -> [f64; 2]) -> (Vec<[f64; 3]>, Vec<PileRow>) {
+        let mut at = vec![[0.0, 0.0]; k];
+        for j in 1..k {
+            let d = step(j);
+            at[j] = [at[j - 1][0] + d[0], at[j - 1][1] + d[1]];
+        }
+        cards(&at, 1.0)
     }
 
     #[test]
