@@ -1465,38 +1465,15 @@ fn push_side_rows(
     rows: &mut Vec<PileRow>,
     kinds: &mut Vec<RowKind>,
 ) {
-    // Along the axis: every corner at the current pose (the faces' own
-    // corners); in the plane across it, where they lie.
-    let at = |it: usize| fs[it].world[0].map(|p| axis.dot(p));
-    let (t1, t2) = crate::check::tangents(axis);
-    let across = |it: usize| fs[it].world[0].map(|p| Vec2::new(p.dot(t1), p.dot(t2)));
     // The slope gradient of a material point (box frame) along the axis.
     let grad = |it: usize, local: Vec3| {
         let proj = |k: usize| axis.dot(fs[it].poses[k].transform_point(local));
         [(proj(1) - proj(2)) / (2.0 * SLOPE_STEP), (proj(3) - proj(4)) / (2.0 * SLOPE_STEP), axis.y]
     };
-    let (pj, pi) = (at(j), at(i));
-    let lo_j = pj.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi_i = pi.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let near = |p: &[f64; 8], keep: &dyn Fn(f64) -> bool| {
-        let mut chosen = [0usize; 8];
-        let mut n = 0;
-        for c in (0..8).filter(|&c| keep(p[c])) {
-            chosen[n] = c;
-            n += 1;
-        }
-        (chosen, n)
-    };
-    let (cj, nj) = near(&pj, &|h| h <= lo_j + SIDE_CORNER_BAND_M);
-    let (ci, ni) = near(&pi, &|h| h >= hi_i - SIDE_CORNER_BAND_M);
-    let (Some(fj), Some(fi)) = (NearFeature::new(&across(j), &cj[..nj]), NearFeature::new(&across(i), &ci[..ni]))
-    else {
-        return;
-    };
     // Rows at the contact manifold's vertices, the two boxes' material
     // points over each on one line along the axis (`crate::manifold`).
     let mut m = [ManifoldPoint::default(); MAX_MANIFOLD];
-    let count = manifold(&fj, &fi, &mut m);
+    let count = side_manifold(&fs[j].world[0], &fs[i].world[0], axis, &mut m);
     let (lj, li) = (items[j].bbox.corners(), items[i].bbox.corners());
     for p in &m[..count] {
         let (local_j, local_i) = (p.upper.combine(&lj), p.lower.combine(&li));
@@ -1510,6 +1487,93 @@ fn push_side_rows(
         });
         kinds.push(RowKind::Side { below: i, point: local_j, axis });
     }
+}
+
+/// The contact manifold of a side contact (`crate::manifold`) of the box
+/// with world corners `upper` (the one `axis` points to) against `lower`:
+/// the hull of the corners of each within [`SIDE_CORNER_BAND_M`] of its
+/// extreme along the axis (`upper`'s lowest, `lower`'s highest), in the
+/// plane across the axis, met. Returns how many of `out` were written (0
+/// when a feature is empty).
+fn side_manifold(upper: &[Vec3; 8], lower: &[Vec3; 8], axis: Vec3, out: &mut [ManifoldPoint; MAX_MANIFOLD]) -> usize {
+    // Along the axis: every corner; in the plane across it, where they lie.
+    let (t1, t2) = crate::check::tangents(axis);
+    let across = |w: &[Vec3; 8]| w.map(|p| Vec2::new(p.dot(t1), p.dot(t2)));
+    let (pu, pl) = (upper.map(|p| axis.dot(p)), lower.map(|p| axis.dot(p)));
+    let lo_u = pu.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi_l = pl.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let near = |p: &[f64; 8], keep: &dyn Fn(f64) -> bool| {
+        let mut chosen = [0usize; 8];
+        let mut n = 0;
+        for c in (0..8).filter(|&c| keep(p[c])) {
+            chosen[n] = c;
+            n += 1;
+        }
+        (chosen, n)
+    };
+    let (cu, nu) = near(&pu, &|h| h <= lo_u + SIDE_CORNER_BAND_M);
+    let (cl, nl) = near(&pl, &|h| h >= hi_l - SIDE_CORNER_BAND_M);
+    match (NearFeature::new(&across(upper), &cu[..nu]), NearFeature::new(&across(lower), &cl[..nl])) {
+        (Some(fu), Some(fl)) => manifold(&fu, &fl, out),
+        _ => 0,
+    }
+}
+
+/// Where a side contact's force acts on the poses returned: the vertex of
+/// the two boxes' contact manifold there ([`side_manifold`], on the row's
+/// axis) nearest `at` (the upper item's material point the row was built
+/// at), taken on the upper box. The rows' material points are those of the
+/// poses they were built at; the last step and the exact passes move both
+/// boxes, and a point carried along with the upper one slides across the
+/// contact, off the lower box (measured: 15–340 µm off it, in 4 of 6 000
+/// random piles of 2–23 items, `tests/believable.rs`,
+/// `contact_forces_act_where_items_touch`). `at` itself when the boxes no
+/// longer have a manifold on that axis. Where that vertex is off the lower
+/// box by more than the contact tolerance (the boxes have turned, so that
+/// they now touch across another axis: 340 µm off it, in one of those
+/// piles), the same on the axis that separates them at the poses returned
+/// (`separation`, pointing from `lower` to `upper`).
+fn side_force_point(upper: &Obb, lower: &Obb, axis: Vec3, separating: Vec3, at: Vec3) -> Vec3 {
+    let (wu, wl) = (upper.corners(), lower.corners());
+    let nearest = |axis: Vec3| {
+        let mut m = [ManifoldPoint::default(); MAX_MANIFOLD];
+        let count = side_manifold(&wu, &wl, axis, &mut m);
+        let mut best: Option<(f64, Vec3)> = None;
+        for q in m[..count].iter().map(|p| p.upper.combine(&wu)) {
+            let d = (q - at).length_squared();
+            if best.is_none_or(|(b, _)| d < b) {
+                best = Some((d, q));
+            }
+        }
+        best.map(|(_, q)| q)
+    };
+    let on_lower = |q: &Vec3| lower.inflated(crate::check::CONTACT_TOLERANCE_M).contains(*q);
+    nearest(axis)
+        .filter(on_lower)
+        .or_else(|| nearest(separating).filter(on_lower))
+        .or_else(|| nearest(axis))
+        .unwrap_or(at)
+}
+
+/// The point of a convex polygon nearest `p`: `p` inside it, else the
+/// nearest point of its edges.
+fn nearest_in(poly: &ConvexPolygon, p: Vec2) -> Vec2 {
+    if poly.contains(p, 0.0) {
+        return p;
+    }
+    let c = poly.corners();
+    let mut best = (f64::INFINITY, p);
+    for (k, &a) in c.iter().enumerate() {
+        let b = c[(k + 1) % c.len()];
+        let ab = b - a;
+        let t = if ab.length_squared() > 0.0 { ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
+        let q = a + ab * t;
+        let d = (q - p).length_squared();
+        if d < best.0 {
+            best = (d, q);
+        }
+    }
+    best.1
 }
 
 /// Builds the linearised rows at `th` (in increments δθ), with pruning.
@@ -2435,6 +2499,8 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         involved.clear();
         let unrestored = cand.clone();
         restore(items, &mut cand, config.spatial_index);
+        // How far restoration moved an item (straight up: only heights).
+        let restored_by = cand.iter().zip(&unrestored).fold(0.0f64, |m, (c, u)| m.max((c[2] - u[2]).abs()));
         let cand_base = energy(items, &cand);
         // Will the polish start from this candidate, if it is accepted
         // (below: the same test)? Then the rows built here to judge it are
@@ -2568,7 +2634,12 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
             best_vertical = vertical;
             // The report describes the state returned: was its LP solved?
             report.optimal = round.optimal;
-            let done = iter > 0 && round.optimal && small;
+            // Not a step its restoration moved: the LP's forces are those
+            // of the unrestored candidate, and the rows there may not see
+            // what the lift put an item on (a tile lifted 0.85 mm onto a
+            // card's edge, held by its table rows' forces: test
+            // `a_tile_the_last_steps_restoration_lifted_is_not_left_there`).
+            let done = iter > 0 && round.optimal && small && restored_by <= RESTART_TOLERANCE_M;
             // Solved rounds that no longer lower the merit measurably: the
             // steps only zig-zag about a local optimum (a 100-card deal ran
             // its 24 rounds changing the merit by < 1e-5 each).
@@ -2716,10 +2787,13 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
         // A force of a row whose contact is open at the poses returned
         // (module doc, Open contacts) is not a force on this pile: left
         // out, and its item counted with those the layout did not rest.
-        let gap = match kinds[id] {
-            RowKind::Table(_) => boxes[r.up].lowest(),
-            RowKind::Pair { below, .. } | RowKind::Side { below, .. } => separation(&boxes[r.up], &boxes[below]).0,
-            RowKind::Bound(_) => 0.0,
+        let (gap, separating) = match kinds[id] {
+            RowKind::Table(_) => (boxes[r.up].lowest(), Vec3::Y),
+            RowKind::Pair { below, .. } | RowKind::Side { below, .. } => {
+                let (gap, axis) = separation(&boxes[r.up], &boxes[below]);
+                (gap, -axis)
+            }
+            RowKind::Bound(_) => (0.0, Vec3::Y),
         };
         if gap > crate::check::CONTACT_TOLERANCE_M {
             if !held[r.up] {
@@ -2738,11 +2812,10 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                 // not its bottom plane: the bottom plane's height there was
                 // up to 45 cm off, over the report's thick piles of 52),
                 // pushed along the normal of the face below.
-                let y = if gj == BOTTOM_FACE {
+                let plane = if gj == BOTTOM_FACE {
                     Plane::from_point_normal(poses[r.up].transform_point(items[r.up].bbox.min), poses[r.up].up())
-                        .height_at(point)
                 } else {
-                    face_plane(&items[r.up], poses[r.up], gj).height_at(point)
+                    face_plane(&items[r.up], poses[r.up], gj)
                 };
                 let direction = if best_vertical {
                     Vec3::Y
@@ -2751,12 +2824,39 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                 } else {
                     face_plane(&items[below], poses[below], fi).normal
                 };
-                per[r.up].push(ContactForce { below: Some(below), point: point.with_y(y), force: l, direction });
+                let on_below = |p: Vec3| boxes[below].inflated(crate::check::CONTACT_TOLERANCE_M).contains(p);
+                let mut at = point.with_y(plane.height_at(point));
+                if !on_below(at) {
+                    // The row's table point, fixed where it was built, has
+                    // slid off the face below with the last step (module
+                    // doc of `side_force_point`): its nearest point of the
+                    // two faces' overlap at the poses returned; where the
+                    // faces are apart there too, the contact is open (its
+                    // boxes touch elsewhere): left out, as above.
+                    let shadow = |k: usize, id: usize| {
+                        let w = face_corners(id / 2, id % 2 == 1)
+                            .map(|c| poses[k].transform_point(items[k].bbox.corners()[c]).xz());
+                        ConvexPolygon::new(&w).ok()
+                    };
+                    if let Some(cell) = shadow(below, fi).zip(shadow(r.up, gj)).and_then(|(a, b)| a.intersection(&b)) {
+                        let v = nearest_in(&cell, point);
+                        at = Vec3::new(v.x, plane.height_at(v), v.z);
+                    }
+                    if !on_below(at) {
+                        if !held[r.up] {
+                            held[r.up] = true;
+                            report.unsettled += 1;
+                        }
+                        continue;
+                    }
+                }
+                per[r.up].push(ContactForce { below: Some(below), point: at, force: l, direction });
             }
             RowKind::Side { below, point, axis } => {
                 // The multiplier is the force along the axis; its vertical
                 // part, as for every other contact.
-                let point = poses[r.up].transform_point(point);
+                let point =
+                    side_force_point(&boxes[r.up], &boxes[below], axis, separating, poses[r.up].transform_point(point));
                 per[r.up].push(ContactForce { below: Some(below), point, force: l * axis.y, direction: axis });
             }
             RowKind::Bound(_) => {

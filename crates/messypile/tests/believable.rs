@@ -153,23 +153,71 @@ proptest! {
     /// within the contact tolerance.
     #[test]
     fn contact_forces_act_where_items_touch(f in family(), n in 2usize..24, seed in 0u64..1_000_000) {
-        let items = f.generate(n, seed);
-        let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-        let poses: Vec<Pose3> = out.poses().collect();
-        let boxes = messypile::check::boxes(&items, &poses);
-        for (i, r) in out.items.iter().enumerate() {
-            for c in &r.contacts {
-                let gap = c.below.map_or(boxes[i].lowest(), |d| messypile::check::separation(&boxes[i], &boxes[d]).0);
-                prop_assert!(gap <= CONTACT_TOLERANCE_M, "{} {} seed {}: item {}'s force from {:?} across {} m", f.name(), n, seed, i, c.below, gap);
-                // A side contact's force (along a steep axis) acts at a
-                // point of both boxes: a vertex of their contact manifold
-                // (`manifold`), not a corner of one beside the other.
-                if let (Some(d), true) = (c.below, c.direction.y < 0.5) {
-                    prop_assert!(boxes[d].inflated(SIDE_FORCE_REACH_M).contains(c.point), "{} {} seed {}: item {}'s side force from {} at {:?}", f.name(), n, seed, i, d, c.point);
+        let faults = contact_faults(f, n, seed);
+        prop_assert!(faults.is_empty(), "{} {} seed {}: {:?}", f.name(), n, seed, faults);
+    }
+}
+
+/// What is wrong with the contact forces of a believable layout of
+/// `f.generate(n, seed)`: a force from something that does not touch its
+/// item at the poses returned (farther than the contact tolerance), or a
+/// side contact's force (along a steep axis) at a point not on both boxes
+/// (a vertex of their contact manifold, `manifold`, not a corner of one
+/// beside the other).
+fn contact_faults(f: Family, n: usize, seed: u64) -> Vec<String> {
+    let items = f.generate(n, seed);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let poses: Vec<Pose3> = out.poses().collect();
+    let boxes = messypile::check::boxes(&items, &poses);
+    let mut faults = Vec::new();
+    for (i, r) in out.items.iter().enumerate() {
+        for c in &r.contacts {
+            let gap = c.below.map_or(boxes[i].lowest(), |d| messypile::check::separation(&boxes[i], &boxes[d]).0);
+            if gap > CONTACT_TOLERANCE_M {
+                faults.push(format!("item {i}'s force from {:?} across {gap} m", c.below));
+            }
+            if let (Some(d), true) = (c.below, c.direction.y < 0.5) {
+                for (k, name) in [(d, "below"), (i, "its own")] {
+                    if !boxes[k].inflated(SIDE_FORCE_REACH_M).contains(c.point) {
+                        faults.push(format!("item {i}'s side force from {d} at {:?}, off the box {name}", c.point));
+                    }
                 }
             }
         }
     }
+    faults
+}
+
+/// The piles in which `contact_forces_act_where_items_touch` first failed
+/// (the first in a fresh clone's CI run, the rest in a sweep of 6 000 random
+/// piles of 2–23 items): a force's point, fixed in its item (a side contact)
+/// or at a table point (a row between faces) where its row was built, that
+/// the last step and the exact passes moved 15 µm to 1 mm off the box below
+/// — a tile on a tilted card's edge, cards leaning on dice. The point is now
+/// found again on the poses returned (`believable.rs`, `side_force_point`),
+/// or the contact is left out as open.
+#[test]
+fn contact_forces_stay_on_both_boxes_after_the_last_step() {
+    for (n, seed) in [(7, 905_590), (22, 636_624), (21, 717_426), (7, 429_434)] {
+        let faults = contact_faults(Family::Thick, n, seed);
+        assert!(faults.is_empty(), "thick {n} seed {seed}: {faults:?}");
+    }
+}
+
+/// Thick 7, seed 905 590: the last polish step tilted a card into the side
+/// of a tile flat on the table beside it, and the step's restoration lifted
+/// the tile 0.85 mm onto the card's edge. The step was small, so the SLP
+/// stopped there, and the tile was left on its table rows' forces, 0.85 mm
+/// above the table, held by nothing (listed unbalanced). A step that its
+/// restoration moves by more than the restart tolerance is not the last.
+#[test]
+fn a_tile_the_last_steps_restoration_lifted_is_not_left_there() {
+    let items = Family::Thick.generate(7, 905_590);
+    let out = layout(items, &Config::with_mode(Mode::Believable)).unwrap();
+    let report = out.report.unwrap();
+    assert_eq!(report.unsettled, 0, "{report:?}");
+    assert!(out.unbalanced.is_empty(), "{:?}", out.unbalanced);
+    assert!(out.items[6].pose.position.y < 0.003 + 1e-6, "tile 6 at {:?}", out.items[6].pose);
 }
 
 /// How far a side contact's force point may lie from the box it pushes
