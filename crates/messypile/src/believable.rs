@@ -396,6 +396,19 @@
 //!   whose listed items are mostly the certificate's false alarms (fans of
 //!   200: 82 listed, all standing) and which has a second run of its own
 //!   (Rows between cards, below).
+//! * *Dropped anew* (session 28). In a pile with a thick item, every other
+//!   listed unbalanced item starts the next layout flat on the table under
+//!   the pile, as a new item does, with no rows held over for it or for
+//!   what rests on it (`PileState::with_dropped_again`): the SLP is local,
+//!   and one that stopped with an item on one edge (a token at 35° against
+//!   a die, every step that would lay it down rejected for the die it met,
+//!   thick 7 seed 745 366) may find it a rest from another start. Measured
+//!   (`messypile report --piles 42 --counts 52,100 --modes believable
+//!   --families thick,mixed --seed S`, S = 1, 1 000, 5 000 summed; out with
+//!   the reported ones held / listed unbalanced): thick 52 53 → 36 / 62 →
+//!   38, thick 100 119 → 109 / 136 → 124, mixed 100 16 → 14 / 41 → 20,
+//!   thick 10 and mixed 10 and 52 the same; the report's medians of thick
+//!   52 +30–67 %, thick 100 +15–45 %.
 //!
 //! Measured over the report's seeds (session 22, out with the reported
 //! ones held): thick 10 5 → 2, thick 52 39 → 30 → 16 → 16 (re-basing,
@@ -792,6 +805,27 @@ impl PileState {
             !is_changed(up)
                 && match kind {
                     RowKind::Pair { below, .. } | RowKind::Side { below, .. } => !is_changed(below),
+                    RowKind::Table(_) | RowKind::Bound(_) => true,
+                }
+        });
+        s
+    }
+
+    /// This state with the items `again` dropped anew: flat on the table
+    /// under the pile, as a new item starts, with no rows held over for
+    /// them or for the items on them.
+    #[must_use]
+    pub(crate) fn with_dropped_again(&self, again: &[usize]) -> Self {
+        let mut s = self.clone();
+        for &i in again {
+            s.th[i] = [0.0; 3];
+        }
+        s.cold.iter_mut().for_each(|c| *c = None);
+        let is_again = |i: usize| again.contains(&i);
+        s.active.retain(|&(kind, up)| {
+            !is_again(up)
+                && match kind {
+                    RowKind::Pair { below, .. } | RowKind::Side { below, .. } => !is_again(below),
                     RowKind::Table(_) | RowKind::Bound(_) => true,
                 }
         });

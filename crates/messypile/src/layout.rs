@@ -585,7 +585,14 @@ fn lay_out_whole(items: &[Item], config: &Config, start: Option<&PileState>) -> 
 /// * a pile with a thick item whose SLP ended at its round bound with items
 ///   listed unbalanced goes on from where it stopped (a pile of cards alone
 ///   is not: its listed items are the certificate's false alarms, fans of
-///   200 listing 82 that all stand, and it has a second run of its own).
+///   200 listing 82 that all stand, and it has a second run of its own);
+/// * in a pile with a thick item, every other item listed unbalanced is
+///   dropped anew, in that layout or alone: it starts flat on the table
+///   under the pile, as a new item does, with no rows held over for it or
+///   for what rests on it (`PileState::with_dropped_again`), so the SLP
+///   finds it another rest than the local optimum it stopped in (a token
+///   left at 35° on one edge against a die, the steps that would lay it
+///   down rejected for the die they met).
 ///
 /// A layout is kept when its certificate lists fewer items (unbalanced
 /// first, then past friction) than the best so far, and the next one
@@ -650,10 +657,19 @@ fn once_more(
         })
         .collect();
     let go_on = !first.2.converged && !cert.unbalanced.is_empty() && !items.iter().all(is_thin);
-    if changed.is_empty() && !go_on {
+    let again: Vec<usize> = if items.iter().all(is_thin) {
+        Vec::new()
+    } else {
+        cert.unbalanced
+            .iter()
+            .copied()
+            .filter(|&i| first.3.chart(i).is_none() && !changed.iter().any(|c| c.0 == i))
+            .collect()
+    };
+    if changed.is_empty() && !go_on && again.is_empty() {
         return None;
     }
-    let start = first.3.with_rebased(&changed);
+    let start = first.3.with_rebased(&changed).with_dropped_again(&again);
     let (poses, contacts, report, state) = layout_believable_from(items, config, Some(&start));
     let second = certify(items, &poses, &contacts, config.friction);
     Some(((poses, contacts, report, state), second))

@@ -204,6 +204,21 @@ fn contact_forces_stay_on_both_boxes_after_the_last_step() {
     }
 }
 
+/// Thick 10, seed 466 352: the layout, and the one going on from where its
+/// SLP stopped at the round bound, left items 1 and 2 listed unbalanced.
+/// Dropped anew in a second layout (`layout.rs`, `lay_out_again`: they
+/// start flat on the table under the pile, as new items do), they rest,
+/// and every item stands with those reported past friction held.
+#[test]
+fn items_left_unbalanced_rest_once_dropped_anew() {
+    let items = Family::Thick.generate(10, 466_352);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    assert!(out.unbalanced.is_empty(), "{:?}", out.unbalanced);
+    let poses: Vec<Pose3> = out.poses().collect();
+    let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
+    assert!(e.not_in_equilibrium.is_empty(), "out {:?}, past friction {:?}", e.not_in_equilibrium, out.past_friction);
+}
+
 /// Thick 7, seed 905 590: the last polish step tilted a card into the side
 /// of a tile flat on the table beside it, and the step's restoration lifted
 /// the tile 0.85 mm onto the card's edge. The step was small, so the SLP
