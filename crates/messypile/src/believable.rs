@@ -400,15 +400,17 @@
 //!   listed unbalanced item starts the next layout flat on the table under
 //!   the pile, as a new item does, with no rows held over for it or for
 //!   what rests on it (`PileState::with_dropped_again`): the SLP is local,
-//!   and one that stopped with an item on one edge (a token at 35° against
-//!   a die, every step that would lay it down rejected for the die it met,
-//!   thick 7 seed 745 366) may find it a rest from another start. Measured
+//!   and one that stopped with items it could not rest may find them a
+//!   rest from another start (thick 10, seed 466 352: items 1 and 2, test
+//!   `items_left_unbalanced_rest_once_dropped_anew`; not a token left at
+//!   35° against a die, thick 7 seed 745 366, whose pair has no rows and
+//!   which comes back to the same pose). Measured
 //!   (`messypile report --piles 42 --counts 52,100 --modes believable
 //!   --families thick,mixed --seed S`, S = 1, 1 000, 5 000 summed; out with
 //!   the reported ones held / listed unbalanced): thick 52 53 → 36 / 62 →
 //!   38, thick 100 119 → 109 / 136 → 124, mixed 100 16 → 14 / 41 → 20,
 //!   thick 10 and mixed 10 and 52 the same; the report's medians of thick
-//!   52 +30–67 %, thick 100 +15–45 %.
+//!   52 +30–66 %, thick 100 +14–45 % (BENCHMARKS.md).
 //!
 //! Measured over the report's seeds (session 22, out with the reported
 //! ones held): thick 10 5 → 2, thick 52 39 → 30 → 16 → 16 (re-basing,
@@ -797,17 +799,7 @@ impl PileState {
             s.th[*i] = *th;
         }
         s.rebased.sort_by_key(|c| c.0);
-        // A second layout measures its own cold starts (as before session
-        // 25: the first layout's measures would change its walks).
-        s.cold.iter_mut().for_each(|c| *c = None);
-        let is_changed = |i: usize| changed.iter().any(|c| c.0 == i);
-        s.active.retain(|&(kind, up)| {
-            !is_changed(up)
-                && match kind {
-                    RowKind::Pair { below, .. } | RowKind::Side { below, .. } => !is_changed(below),
-                    RowKind::Table(_) | RowKind::Bound(_) => true,
-                }
-        });
+        s.forget(|i| changed.iter().any(|c| c.0 == i));
         s
     }
 
@@ -820,16 +812,24 @@ impl PileState {
         for &i in again {
             s.th[i] = [0.0; 3];
         }
-        s.cold.iter_mut().for_each(|c| *c = None);
-        let is_again = |i: usize| again.contains(&i);
-        s.active.retain(|&(kind, up)| {
-            !is_again(up)
+        s.forget(|i| again.contains(&i));
+        s
+    }
+
+    /// Forgets, for a second layout from this state, its cold-start
+    /// measures and the rows held over for the items `changed` picks and
+    /// for those on them.
+    fn forget(&mut self, changed: impl Fn(usize) -> bool) {
+        // A second layout measures its own cold starts (as before session
+        // 25: the first layout's measures would change its walks).
+        self.cold.iter_mut().for_each(|c| *c = None);
+        self.active.retain(|&(kind, up)| {
+            !changed(up)
                 && match kind {
-                    RowKind::Pair { below, .. } | RowKind::Side { below, .. } => !is_again(below),
+                    RowKind::Pair { below, .. } | RowKind::Side { below, .. } => !changed(below),
                     RowKind::Table(_) | RowKind::Bound(_) => true,
                 }
         });
-        s
     }
 
     /// The state of `items` at the planes `th`, none re-based, with no
@@ -1598,10 +1598,7 @@ fn nearest_in(poly: &ConvexPolygon, p: Vec2) -> Vec2 {
     let c = poly.corners();
     let mut best = (f64::INFINITY, p);
     for (k, &a) in c.iter().enumerate() {
-        let b = c[(k + 1) % c.len()];
-        let ab = b - a;
-        let t = if ab.length_squared() > 0.0 { ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
-        let q = a + ab * t;
+        let (q, _) = crate::manifold::nearest_on_segment(a, c[(k + 1) % c.len()], p);
         let d = (q - p).length_squared();
         if d < best.0 {
             best = (d, q);
@@ -2868,8 +2865,8 @@ fn run(items: &[Item], config: &Config, start: Option<&PileState>, may_restart: 
                     // faces are apart there too, the contact is open (its
                     // boxes touch elsewhere): left out, as above.
                     let shadow = |k: usize, id: usize| {
-                        let w = face_corners(id / 2, id % 2 == 1)
-                            .map(|c| poses[k].transform_point(items[k].bbox.corners()[c]).xz());
+                        let corners = items[k].bbox.corners();
+                        let w = face_corners(id / 2, id % 2 == 1).map(|c| poses[k].transform_point(corners[c]).xz());
                         ConvexPolygon::new(&w).ok()
                     };
                     if let Some(cell) = shadow(below, fi).zip(shadow(r.up, gj)).and_then(|(a, b)| a.intersection(&b)) {

@@ -590,9 +590,8 @@ fn lay_out_whole(items: &[Item], config: &Config, start: Option<&PileState>) -> 
 ///   dropped anew, in that layout or alone: it starts flat on the table
 ///   under the pile, as a new item does, with no rows held over for it or
 ///   for what rests on it (`PileState::with_dropped_again`), so the SLP
-///   finds it another rest than the local optimum it stopped in (a token
-///   left at 35° on one edge against a die, the steps that would lay it
-///   down rejected for the die they met).
+///   may find it another rest than the local optimum it stopped in (test
+///   `items_left_unbalanced_rest_once_dropped_anew`).
 ///
 /// A layout is kept when its certificate lists fewer items (unbalanced
 /// first, then past friction) than the best so far, and the next one

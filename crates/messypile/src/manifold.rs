@@ -216,7 +216,7 @@ impl NearFeature {
 }
 
 /// The point of segment `ab` nearest to `q`, and its parameter.
-fn nearest_on_segment(a: Vec2, b: Vec2, q: Vec2) -> (Vec2, f64) {
+pub(crate) fn nearest_on_segment(a: Vec2, b: Vec2, q: Vec2) -> (Vec2, f64) {
     let d = b - a;
     let l2 = d.length_squared();
     let t = if l2 > 0.0 { ((q - a).dot(d) / l2).clamp(0.0, 1.0) } else { 0.0 };
