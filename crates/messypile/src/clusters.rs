@@ -10,7 +10,7 @@
 //! ([`crate::spatial::reach_bounds`]). Every row, contact and exact pass of
 //! the layout joins two items whose shadows overlap, except a side contact,
 //! which joins two boxes apart by less than
-//! [`SIDE_CONTACT_GAP_M`](crate::believable::SIDE_CONTACT_GAP_M) (a 3D
+//! [`SIDE_CONTACT_GAP_M`](crate::rows::SIDE_CONTACT_GAP_M) (a 3D
 //! distance, at least the distance of their shadows). Two items whose reach
 //! squares are apart by more than [`CLUSTER_GAP_M`] therefore never share a
 //! row, and a cluster is a connected component of the graph whose edges
@@ -39,9 +39,9 @@ use crate::spatial::{bounds_touch, reach_bounds, Bounds2, Grid};
 
 /// Reach squares apart by more than this (metres) put two items in
 /// different clusters: twice the widest reach of any row
-/// ([`SIDE_CONTACT_GAP_M`](crate::believable::SIDE_CONTACT_GAP_M), 2 mm),
+/// ([`SIDE_CONTACT_GAP_M`](crate::rows::SIDE_CONTACT_GAP_M), 2 mm),
 /// so rounding never decides it.
-pub const CLUSTER_GAP_M: f64 = 2.0 * crate::believable::SIDE_CONTACT_GAP_M;
+pub const CLUSTER_GAP_M: f64 = 2.0 * crate::rows::SIDE_CONTACT_GAP_M;
 
 /// Most grid cells a cluster search scans around each occupied cell, per
 /// axis and direction: the cells are at least `1 / CELL_REACH` of the

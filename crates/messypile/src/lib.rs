@@ -38,6 +38,9 @@
 //! | [`support`] | the seed's bounded convex hull and support-plane descent |
 //! | [`arrange`] | arrangements: spread, fan, offset stack, squared deck, grid |
 //! | [`believable`] | mode `believable`: the pile as one LP on real geometry |
+//! | [`faces`] | a posed box's faces, their contact features and gaps, linearised in its pose |
+//! | [`rows`] | the believable LP's rows: table, overlapping pairs, side contacts |
+//! | [`settle`] | the exact passes: each item lifted clear, then dropped onto what is below |
 //! | [`pile_lp`] | the structured active-set LP solver of the pile |
 //! | [`simplex`] | the exact three-variable LP (one item's support plane) |
 //! | [`friction`] | which items friction holds: a certificate from the exact contacts |
@@ -64,6 +67,7 @@ pub mod dense_lp;
 #[cfg(feature = "equilibrium")]
 pub mod equilibrium;
 pub mod error;
+pub mod faces;
 pub mod friction;
 pub mod geom;
 mod groups;
@@ -77,7 +81,9 @@ pub mod pile_lp;
 pub mod polygon;
 pub mod predicates;
 pub mod rebase;
+pub mod rows;
 pub mod scene;
+pub mod settle;
 pub mod simplex;
 pub mod spatial;
 pub mod support;

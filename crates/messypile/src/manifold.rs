@@ -37,7 +37,7 @@ use crate::polygon::hull_into;
 pub const ON_FEATURE_M: f64 = crate::tolerance::LINEAR_SLOP_M;
 
 /// Two manifold vertices closer than this are one, metres (as
-/// [`crate::believable::MERGE_DISTANCE_M`]: nearly coincident rows only make
+/// [`crate::rows::MERGE_DISTANCE_M`]: nearly coincident rows only make
 /// the LP degenerate).
 pub const MERGE_M: f64 = 1e-7;
 
