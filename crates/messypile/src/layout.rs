@@ -624,16 +624,27 @@ fn lay_out_again(
 /// the certificate lists items it could not rest (a tipped box to re-base,
 /// or an SLP that ended at its round bound: `believable.rs`, module doc, A
 /// second layout), each from the best so far while the last was better.
-/// Items out with the reported ones held, over the report's seeds (42
-/// piles each); the cost of the second try, alone with the other core
-/// idle: thick 100 +7 % in all, thick 200 median +36 % (BENCHMARKS.md):
+/// Session 29, items out with the reported ones held and items listed
+/// unbalanced, summed over `messypile report --piles 42 --counts 52,100
+/// --families thick --seed S` for S = 1, 1 000 and 5 000 (126 piles each):
 ///
 /// | at most | thick 52 | thick 100 |
 /// |---|---|---|
-/// | 1 | 16 | 72 |
-/// | 2 | 16 | 62 |
-/// | 3 | 16 | 62 |
-pub const MAX_LAYOUTS_AGAIN: u32 = 2;
+/// | 2 | 36, 38 listed | 109, 124 listed |
+/// | 3 (this) | 32, 36 | 102, 116 |
+/// | 4 | 30, 34 | 101, 114 |
+///
+/// Every seed gained or held. Thick 200 (the report's 34 piles): 83 → 80,
+/// listed 99 → 94; mixed piles of 52 and 100 (the same three seeds) the
+/// same. The third layout runs only after a second one that gained, and
+/// is a whole layout again: the report's run over thick 100 at seed 1 000,
+/// the other core idle, 74.3 s → 81.5 s (at most 4: 84.1 s); over thick 52,
+/// 14.3 s → 15.8 s. (A die that a second layout re-based and that tipped
+/// on toward another face, thick 100 k = 5 at seed 1, is re-based again in
+/// the third, but that layout lists more items elsewhere and is not kept.)
+/// When the bound was set (seed 1 alone, the engine of that day), at most
+/// 1 → 2 → 3 gave thick 52 16, 16, 16 and thick 100 72 → 62 → 62.
+pub const MAX_LAYOUTS_AGAIN: u32 = 3;
 
 /// The next layout [`lay_out_again`] tries from `first`, and its
 /// certificate: `None` when neither case applies.

@@ -219,6 +219,22 @@ fn items_left_unbalanced_rest_once_dropped_anew() {
     assert!(e.not_in_equilibrium.is_empty(), "out {:?}, past friction {:?}", e.not_in_equilibrium, out.past_friction);
 }
 
+/// `messypile report --seed 5000`'s thick pile k = 37 of 52 (seed
+/// 13 370 392 968 505): the second layout left the seven of clubs listed
+/// unbalanced, leaning 41.5° with a tile at 41.7° out beside it. A third
+/// layout (`layout.rs`, `MAX_LAYOUTS_AGAIN`), from the second's state with
+/// the card dropped anew, rests both, and every item stands with those
+/// reported past friction held.
+#[test]
+fn a_third_layout_rests_what_the_second_left_unbalanced() {
+    let items = Family::Thick.generate(52, 13_370_392_968_505);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    assert!(out.unbalanced.is_empty(), "{:?}", out.unbalanced);
+    let poses: Vec<Pose3> = out.poses().collect();
+    let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
+    assert!(e.not_in_equilibrium.is_empty(), "out {:?}, past friction {:?}", e.not_in_equilibrium, out.past_friction);
+}
+
 /// Thick 7, seed 905 590: the last polish step tilted a card into the side
 /// of a tile flat on the table beside it, and the step's restoration lifted
 /// the tile 0.85 mm onto the card's edge. The step was small, so the SLP
