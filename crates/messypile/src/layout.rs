@@ -639,7 +639,8 @@ fn lay_out_again(
 /// same. The third layout runs only after a second one that gained, and
 /// is a whole layout again: the report's run over thick 100 at seed 1 000,
 /// the other core idle, 74.3 s → 81.5 s (at most 4: 84.1 s); over thick 52,
-/// 14.3 s → 15.8 s. (A die that a second layout re-based and that tipped
+/// 14.3 s → 15.8 s; over mixed 100 at seed 1, +9 % for no change in its
+/// measures (its third layouts are tried and not kept). (A die that a second layout re-based and that tipped
 /// on toward another face, thick 100 k = 5 at seed 1, is re-based again in
 /// the third, but that layout lists more items elsewhere and is not kept.)
 /// When the bound was set (seed 1 alone, the engine of that day), at most

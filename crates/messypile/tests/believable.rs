@@ -211,7 +211,13 @@ fn contact_forces_stay_on_both_boxes_after_the_last_step() {
 /// and every item stands with those reported past friction held.
 #[test]
 fn items_left_unbalanced_rest_once_dropped_anew() {
-    let items = Family::Thick.generate(10, 466_352);
+    assert_every_item_rests(Family::Thick.generate(10, 466_352));
+}
+
+/// Lays `items` out in mode believable and checks that the layout lists no
+/// item unbalanced and that every item stands with those it reports past
+/// friction held.
+fn assert_every_item_rests(items: Vec<Item>) {
     let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
     assert!(out.unbalanced.is_empty(), "{:?}", out.unbalanced);
     let poses: Vec<Pose3> = out.poses().collect();
@@ -227,12 +233,7 @@ fn items_left_unbalanced_rest_once_dropped_anew() {
 /// reported past friction held.
 #[test]
 fn a_third_layout_rests_what_the_second_left_unbalanced() {
-    let items = Family::Thick.generate(52, 13_370_392_968_505);
-    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
-    assert!(out.unbalanced.is_empty(), "{:?}", out.unbalanced);
-    let poses: Vec<Pose3> = out.poses().collect();
-    let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
-    assert!(e.not_in_equilibrium.is_empty(), "out {:?}, past friction {:?}", e.not_in_equilibrium, out.past_friction);
+    assert_every_item_rests(Family::Thick.generate(52, 13_370_392_968_505));
 }
 
 /// Thick 7, seed 905 590: the last polish step tilted a card into the side
