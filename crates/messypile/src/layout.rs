@@ -8,6 +8,7 @@
 //! plane.
 
 use crate::believable::{is_thin, layout_alone, layout_believable_from, BelievableReport, ContactForce, PileState};
+use crate::check::{separation, Obb, CONTACT_TOLERANCE_M};
 use crate::clusters::{apart, clusters, clusters_brute_force};
 use crate::error::Error;
 use crate::friction::{certify, FrictionCertificate};
@@ -572,7 +573,64 @@ fn kept_cluster(
 fn lay_out_whole(items: &[Item], config: &Config, start: Option<&PileState>) -> (Believable, FrictionCertificate) {
     let (poses, contacts, report, state) = layout_believable_from(items, config, start);
     let cert = certify(items, &poses, &contacts, config.friction);
-    lay_out_again(items, config, (poses, contacts, report, state), cert)
+    let (mut out, mut cert) = lay_out_again(items, config, (poses, contacts, report, state), cert);
+    lay_tipped_boxes_flat(items, &mut out, &mut cert);
+    (out, cert)
+}
+
+/// Each box the certificate still lists unbalanced that is tipped past
+/// [`REBASE_MIN_TILT`](crate::rebase::REBASE_MIN_TILT), rests on the table
+/// alone (its forces are the table's) and holds nothing up, laid flat on
+/// the face it faces down with ([`BottomFace::tipped`]) where that face's
+/// centre lies, when that pose keeps it clear of every other item by more
+/// than the contact tolerance: it then stands alone on the table, as
+/// [`layout_alone`] rests an item, and the state records the face.
+///
+/// Why: an item's bottom plane reaches 90° of tilt only at infinite slope,
+/// so a die tipping over its edge onto its side creeps toward it and
+/// stops a degree or two short, on the edge, its centre of mass past it
+/// (the report's thick pile k = 5 of 100, seed 15 926 614 714: die 33,
+/// 1.7° short, its centre 7.7 mm past the edge). A layout again re-bases
+/// it (`lay_out_again`), but that layout is a whole one, kept only if it
+/// lists fewer items in all, and there it was not.
+fn lay_tipped_boxes_flat(items: &[Item], out: &mut Believable, cert: &mut FrictionCertificate) {
+    let (poses, contacts, report, state) = out;
+    let listed = cert.unbalanced.clone();
+    for i in listed {
+        if is_thin(&items[i]) || contacts[i].iter().any(|f| f.below.is_some()) {
+            continue;
+        }
+        if contacts.iter().any(|c| c.iter().any(|f| f.below == Some(i))) {
+            continue;
+        }
+        let Some(face) = BottomFace::tipped(poses[i]) else { continue };
+        let Some((item, _)) = face.rebased(&items[i], poses[i]) else { continue };
+        let (flat, forces, _, _) = layout_alone(&item, false);
+        let pose = face.to_item_pose(flat);
+        let b = Obb::new(&items[i], pose);
+        let (lo, hi) = b.aabb();
+        let tol = CONTACT_TOLERANCE_M;
+        let clear = items.iter().zip(poses.iter()).enumerate().filter(|&(j, _)| j != i).all(|(_, (it, &p))| {
+            let o = Obb::new(it, p);
+            let (lo_o, hi_o) = o.aabb();
+            let apart = lo_o.x > hi.x + tol
+                || lo.x > hi_o.x + tol
+                || lo_o.y > hi.y + tol
+                || lo.y > hi_o.y + tol
+                || lo_o.z > hi.z + tol
+                || lo.z > hi_o.z + tol;
+            apart || separation(&b, &o).0 > tol
+        });
+        if !clear {
+            continue;
+        }
+        poses[i] = pose;
+        contacts[i] = forces;
+        *state = state.with_rebased(&[(i, face, item, [0.0; 3])]);
+        report.rebased += 1;
+        cert.unbalanced.retain(|&u| u != i);
+        cert.imbalance[i] = 0.0;
+    }
 }
 
 /// Lays the pile out once more, from the state the first layout left,

@@ -9,7 +9,7 @@ use messypile::check::{measure, CONTACT_TOLERANCE_M};
 use messypile::equilibrium::{equilibrium, equilibrium_holding, EquilibriumParams};
 use messypile::layout::seed_support_hull;
 use messypile::simplex::solve_lp3;
-use messypile::{layout, layout_from, poker_card_box, Box3, Config, Family, Item, Mode, Pose2, Pose3, Support};
+use messypile::{layout, layout_from, poker_card_box, Box3, Config, Family, Item, Mode, Pose2, Pose3, Support, Vec3};
 use proptest::prelude::*;
 
 struct Verdict {
@@ -234,6 +234,29 @@ fn assert_every_item_rests(items: Vec<Item>) {
 #[test]
 fn a_third_layout_rests_what_the_second_left_unbalanced() {
     assert_every_item_rests(Family::Thick.generate(52, 13_370_392_968_505));
+}
+
+/// The report's thick pile k = 5 of 100 (seed 15 926 614 714): die 33,
+/// alone on the table, tipping over its edge onto its side, ended 1.7°
+/// short of its face, on the edge, its centre of mass 7.7 mm past it
+/// (listed unbalanced): its bottom plane reaches 90° only at infinite
+/// slope, and the layout that re-based it was not kept. A box listed so,
+/// on the table alone and clear of the rest when flat on the face it faces
+/// down with, is laid flat there (`layout.rs`, `lay_tipped_boxes_flat`).
+#[test]
+fn a_die_left_on_its_edge_alone_lies_flat_on_its_face() {
+    let items = Family::Thick.generate(100, 15_926_614_714);
+    let out = layout(items.clone(), &Config::with_mode(Mode::Believable)).unwrap();
+    let die = items.iter().position(|it| it.id == "die33").unwrap();
+    assert!(!out.unbalanced.contains(&die), "{:?}", out.unbalanced);
+    let r = out.items[die].pose.rotation;
+    let up = [Vec3::X, Vec3::Y, Vec3::Z].iter().map(|&a| r.rotate(a).y.abs()).fold(0.0, f64::max);
+    assert!(up > 1.0 - 1e-12, "die 33 tilted {:.6}° from its nearest face", up.min(1.0).acos().to_degrees());
+    let poses: Vec<Pose3> = out.poses().collect();
+    let m = measure(&items, &poses);
+    assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{} {}", m.max_penetration, m.floating);
+    let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
+    assert!(!e.not_in_equilibrium.contains(&die), "out {:?}", e.not_in_equilibrium);
 }
 
 /// Thick 7, seed 905 590: the last polish step tilted a card into the side
