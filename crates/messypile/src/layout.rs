@@ -606,7 +606,13 @@ fn lay_tipped_boxes_flat(items: &[Item], out: &mut Believable, cert: &mut Fricti
         let Some(face) = BottomFace::tipped(poses[i]) else { continue };
         let Some((item, _)) = face.rebased(&items[i], poses[i]) else { continue };
         let (flat, forces, _, _) = layout_alone(&item, false);
-        let pose = face.to_item_pose(flat);
+        let mut pose = face.to_item_pose(flat);
+        // The turn back to the caller's item rounds its bottom corners to
+        // within ~1e-17 m of the table, either side: lift it onto y = 0.
+        let low = Obb::new(&items[i], pose).lowest();
+        if low < 0.0 {
+            pose.position.y -= low;
+        }
         let b = Obb::new(&items[i], pose);
         let (lo, hi) = b.aabb();
         let tol = CONTACT_TOLERANCE_M;

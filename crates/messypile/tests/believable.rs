@@ -255,6 +255,10 @@ fn a_die_left_on_its_edge_alone_lies_flat_on_its_face() {
     let poses: Vec<Pose3> = out.poses().collect();
     let m = measure(&items, &poses);
     assert!(m.max_penetration <= 1e-6 && m.floating == 0, "{} {}", m.max_penetration, m.floating);
+    // Not even by rounding below the table (the turn back to the caller's
+    // frame left a laid-flat box's corner 3.5e-18 m under it in the
+    // report's thick piles of 100, until it was lifted onto y = 0).
+    assert!(m.below_table == 0.0, "{}", m.below_table);
     let e = equilibrium_holding(&items, &poses, EquilibriumParams::default(), &out.past_friction);
     assert!(!e.not_in_equilibrium.contains(&die), "out {:?}", e.not_in_equilibrium);
 }
