@@ -535,6 +535,7 @@ use crate::polygon::ConvexPolygon;
 use crate::rebase::BottomFace;
 use crate::rows::{build_rows, build_rows_of, components, nearest_in, side_force_point, RowKind};
 use crate::settle::{clearing_step, lift_clear, overlap_xz, settle_down, LIFT_ROUNDS, SETTLE_TOLERANCE_M};
+use crate::spatial::bounds3_apart;
 
 /// Items no thicker than this fraction of their smaller horizontal size
 /// are thin (dimensionless): cards. A poker card is 0.005, a token 0.12, a
@@ -2399,17 +2400,8 @@ fn rest_alone(
     let mut near: Vec<usize> = Vec::new();
     // Whether box `bj` (item j's) comes within `tol` of a later item.
     let touches_later = |boxes: &[Obb], aabbs: &[(Vec3, Vec3)], j: usize, bj: &Obb, tol: f64| {
-        let (lo_j, hi_j) = bj.aabb();
-        (j + 1..n).any(|l| {
-            let (lo, hi) = aabbs[l];
-            let apart = lo.x > hi_j.x + tol
-                || lo_j.x > hi.x + tol
-                || lo.y > hi_j.y + tol
-                || lo_j.y > hi.y + tol
-                || lo.z > hi_j.z + tol
-                || lo_j.z > hi.z + tol;
-            !apart && separation(bj, &boxes[l]).0 <= tol
-        })
+        let bounds = bj.aabb();
+        (j + 1..n).any(|l| !bounds3_apart(&aabbs[l], &bounds, tol) && separation(bj, &boxes[l]).0 <= tol)
     };
     let lp_of = |jr: &[PileRow], j: usize, t: Theta| {
         let (_, g) = com_linear(&items[j], t);

@@ -17,7 +17,7 @@ use crate::item::{Item, Pile};
 use crate::mass::{footprint_polygon, load_centers, seed_centers_of_mass, SeedMassParams};
 use crate::polygon::ConvexPolygon;
 use crate::rebase::BottomFace;
-use crate::spatial::Grid;
+use crate::spatial::{bounds3_apart, Grid};
 use crate::support::{BoundedConvexHull, Support, SupportSearch};
 
 /// Which solver lays the pile out.
@@ -614,18 +614,11 @@ fn lay_tipped_boxes_flat(items: &[Item], out: &mut Believable, cert: &mut Fricti
             pose.position.y -= low;
         }
         let b = Obb::new(&items[i], pose);
-        let (lo, hi) = b.aabb();
+        let bounds = b.aabb();
         let tol = CONTACT_TOLERANCE_M;
         let clear = items.iter().zip(poses.iter()).enumerate().filter(|&(j, _)| j != i).all(|(_, (it, &p))| {
             let o = Obb::new(it, p);
-            let (lo_o, hi_o) = o.aabb();
-            let apart = lo_o.x > hi.x + tol
-                || lo.x > hi_o.x + tol
-                || lo_o.y > hi.y + tol
-                || lo.y > hi_o.y + tol
-                || lo_o.z > hi.z + tol
-                || lo.z > hi_o.z + tol;
-            apart || separation(&b, &o).0 > tol
+            bounds3_apart(&o.aabb(), &bounds, tol) || separation(&b, &o).0 > tol
         });
         if !clear {
             continue;

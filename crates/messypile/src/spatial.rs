@@ -233,6 +233,18 @@ impl Grid {
 /// Axis-aligned bounds in space: `(low, high)` corners.
 pub type Bounds3 = (Vec3, Vec3);
 
+/// Whether two bounds in space are more than `gap` apart on some axis (so
+/// the boxes they bound are too: a cheap test before the exact separation).
+#[must_use]
+pub fn bounds3_apart((lo_a, hi_a): &Bounds3, (lo_b, hi_b): &Bounds3, gap: f64) -> bool {
+    lo_a.x > hi_b.x + gap
+        || lo_b.x > hi_a.x + gap
+        || lo_a.y > hi_b.y + gap
+        || lo_b.y > hi_a.y + gap
+        || lo_a.z > hi_b.z + gap
+        || lo_b.z > hi_a.z + gap
+}
+
 /// A grid in space that items join one at a time, for a pass that finishes
 /// items in order and asks, for the next one, which finished ones can meet
 /// it (mode `believable`'s exact lift: a box's bounds are final only once
