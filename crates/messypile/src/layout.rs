@@ -607,13 +607,14 @@ fn lay_tipped_boxes_flat(items: &[Item], out: &mut Believable, cert: &mut Fricti
         let Some((item, _)) = face.rebased(&items[i], poses[i]) else { continue };
         let (flat, forces, _, _) = layout_alone(&item, false);
         let mut pose = face.to_item_pose(flat);
+        let mut b = Obb::new(&items[i], pose);
         // The turn back to the caller's item rounds its bottom corners to
         // within ~1e-17 m of the table, either side: lift it onto y = 0.
-        let low = Obb::new(&items[i], pose).lowest();
+        let low = b.lowest();
         if low < 0.0 {
             pose.position.y -= low;
+            b = Obb::new(&items[i], pose);
         }
-        let b = Obb::new(&items[i], pose);
         let bounds = b.aabb();
         let tol = CONTACT_TOLERANCE_M;
         let clear = items.iter().zip(poses.iter()).enumerate().filter(|&(j, _)| j != i).all(|(_, (it, &p))| {
@@ -697,9 +698,11 @@ fn lay_out_again(
 /// is a whole layout again: the report's run over thick 100 at seed 1 000,
 /// the other core idle, 74.3 s → 81.5 s (at most 4: 84.1 s); over thick 52,
 /// 14.3 s → 15.8 s; over mixed 100 at seed 1, +9 % for no change in its
-/// measures (its third layouts are tried and not kept). (A die that a second layout re-based and that tipped
-/// on toward another face, thick 100 k = 5 at seed 1, is re-based again in
-/// the third, but that layout lists more items elsewhere and is not kept.)
+/// measures (its third layouts are tried and not kept). (A die that a
+/// second layout re-based and that tipped on toward another face, thick
+/// 100 k = 5 at seed 1, is re-based again in the third, but that layout
+/// lists more items elsewhere and is not kept; `lay_tipped_boxes_flat`
+/// lays it flat.)
 /// When the bound was set (seed 1 alone, the engine of that day), at most
 /// 1 → 2 → 3 gave thick 52 16, 16, 16 and thick 100 72 → 62 → 62.
 pub const MAX_LAYOUTS_AGAIN: u32 = 3;

@@ -9,7 +9,7 @@
 use crate::check::{separation, Obb};
 use crate::geom::{Pose3, Vec2, Vec3};
 use crate::item::Item;
-use crate::spatial::{bounds_touch, Bounds2, Grid, GrowingGrid};
+use crate::spatial::{bounds3_apart, bounds_touch, Bounds2, Grid, GrowingGrid};
 
 /// An item under the table is lifted along its normal only if the normal
 /// rises at least this fast (its y component); otherwise straight up.
@@ -215,10 +215,8 @@ pub(crate) fn clearing_step(boxes: &[Obb], aabbs: &[(Vec3, Vec3)], j: usize, nea
         }
         need = -low / dir.y;
     }
-    let (lo_j, hi_j) = aabbs[j];
     for &i in near {
-        let (lo_i, hi_i) = aabbs[i];
-        if !overlap_xz(aabbs[i], aabbs[j]) || lo_i.y > hi_j.y || lo_j.y > hi_i.y {
+        if bounds3_apart(&aabbs[i], &aabbs[j], 0.0) {
             continue;
         }
         let bi = &boxes[i];
